@@ -2,7 +2,9 @@
  * `HermiteSegment`: an immutable cubic Hermite segment, the class facade over the functions of `segment.ts`.
  * @module
  */
-import { checkDimension, checkFlat } from './basis.ts';
+
+import { describe, finiteNumber, knownKeys, readVector } from './base/validate.ts';
+import { checkDimension, checkFlat } from './core/basis.ts';
 import {
   bezierToHermite,
   type Geometry,
@@ -15,8 +17,7 @@ import {
   segmentToQuadratics,
   splitSegment,
   subsegment,
-} from './segment.ts';
-import { describe, finiteNumber, knownKeys, readVector } from './validate.ts';
+} from './core/segment.ts';
 
 /** Constructor input of {@link HermiteSegment}: end points, end tangents (dP/dt) and the optional tangent weight. */
 export interface HermiteSegmentInit {

@@ -25,7 +25,6 @@ export {
   toCSSLinear,
 } from './animation/css-easing.ts';
 export { cubicBezierTrack, toCSSCubicBezier } from './animation/cubic-bezier.ts';
-export { MAX_GLTF_BYTES } from './animation/glb.ts';
 export {
   type ExportGLTFOptions,
   exportGLTF,
@@ -59,6 +58,8 @@ export {
   webAnimationTiming,
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
+export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
+export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE } from './base/constants.ts';
 export {
   B_SPLINE,
   type BasisMatrix,
@@ -74,47 +75,9 @@ export {
   powerCoefficients,
   powerDerivative,
   powerPoint,
-} from './basis.ts';
-export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE } from './constants.ts';
-export { CONTINUITIES, type Continuity, DEFAULT_CONTINUITY_TOLERANCE } from './continuity.ts';
-export { MAX_FLATTEN_POINTS } from './flatten.ts';
-export { HermiteSegment, type HermiteSegmentInit } from './hermite-segment.ts';
-export { alphaKnots, type Ends, type InterpolateOptions } from './interpolate.ts';
-export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
-export {
-  createDocument,
-  DOCUMENT_FORMAT,
-  documentToJSON,
-  type HermiteDocument,
-  type HermiteDocumentEntry,
-  type HermiteDocumentEntryInit,
-  type HermiteDocumentEntryJSON,
-  type HermiteDocumentJSON,
-  type JSONMeta,
-  type JSONPrimitive,
-  parseDocument,
-  type SplineInterpolation,
-  splineFromJSON,
-} from './io/json-document.ts';
-export {
-  type HermiteJSONError,
-  HermiteJSONRangeError,
-  HermiteJSONSyntaxError,
-  HermiteJSONTypeError,
-  JSON_LIMITS,
-  type JSONLimits,
-} from './io/json-read.ts';
-export type { PathSink, PolylineSink } from './io/path-sink.ts';
-export {
-  fromSVGPath,
-  MAX_SVG_COORDINATE,
-  MAX_SVG_PATH_LENGTH,
-  MAX_SVG_SEGMENTS,
-  type SVGParseOptions,
-} from './io/svg-parse.ts';
-export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
-export type { Bounds, Extrema } from './measure/bounds.ts';
-export type { NearestResult } from './measure/nearest.ts';
+} from './core/basis.ts';
+export { CONTINUITIES, type Continuity, DEFAULT_CONTINUITY_TOLERANCE } from './core/continuity.ts';
+export type { PathSink, PolylineSink } from './core/path-sink.ts';
 export {
   bezierToHermite,
   type Geometry,
@@ -131,9 +94,49 @@ export {
   segmentToQuadratics,
   splitSegment,
   subsegment,
-} from './segment.ts';
-export { HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
-export type { Location } from './spline-data.ts';
+} from './core/segment.ts';
+export type { Location } from './core/spline-data.ts';
+export type { SplineHandle } from './core/spline-handle.ts';
+export {
+  createDocument,
+  documentToJSON,
+  type HermiteDocument,
+  type HermiteDocumentEntry,
+  type HermiteDocumentEntryInit,
+  parseDocument,
+  splineFromJSON,
+} from './hermite-document.ts';
+export { HermiteSegment, type HermiteSegmentInit } from './hermite-segment.ts';
+export { MAX_GLTF_BYTES } from './io/glb.ts';
+export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
+export {
+  DOCUMENT_FORMAT,
+  type DocumentEntryInit,
+  type DocumentOf,
+  type HermiteDocumentEntryJSON,
+  type HermiteDocumentJSON,
+  type JSONMeta,
+  type JSONPrimitive,
+  type SplineInterpolation,
+} from './io/json-document.ts';
+export {
+  type HermiteJSONError,
+  HermiteJSONRangeError,
+  HermiteJSONSyntaxError,
+  HermiteJSONTypeError,
+  JSON_LIMITS,
+  type JSONLimits,
+} from './io/json-read.ts';
+export {
+  MAX_SVG_COORDINATE,
+  MAX_SVG_PATH_LENGTH,
+  MAX_SVG_SEGMENTS,
+  type SVGParseOptions,
+} from './io/svg-parse.ts';
+export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
+export type { Bounds, Extrema } from './measure/bounds.ts';
+export type { NearestResult } from './measure/nearest.ts';
+export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
   type FrameClosure,
@@ -161,6 +164,7 @@ export { cardinalTangents } from './tangents/cardinal.ts';
 export { catmullRomTangents } from './tangents/catmull-rom.ts';
 export { finiteDifferenceTangents } from './tangents/finite-difference.ts';
 export { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
+export { alphaKnots, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
 export { kochanekBartelsTangents } from './tangents/kochanek-bartels.ts';
 export { monotoneTangents } from './tangents/monotone.ts';
 export { naturalTangents } from './tangents/natural.ts';

@@ -4,12 +4,27 @@
  * P0 = p_i, P1 = p_{i+1}, R0 = h_i·out_i, R1 = h_i·in_{i+1} (eq. [4]).
  * @module
  */
-import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './continuity.ts';
-import { flatten } from './flatten.ts';
+
+import { flatten } from './approximate/flatten.ts';
+import { arrayLike, describe, finiteEntries, finiteNumber, oneOf, readVector } from './base/validate.ts';
+import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './core/continuity.ts';
+import { drawTo, type PathSink, type PolylineSink } from './core/path-sink.ts';
+import {
+  createSplineData,
+  evaluate,
+  type Location,
+  locate,
+  type SplineData,
+  sampleAt,
+  sampleUniform,
+  segmentCountOf,
+} from './core/spline-data.ts';
+import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
+import { attachSplineData } from './core/spline-handle.ts';
+import { checkFinite, type HermiteSplineOptions, splineDataFromOptions } from './core/spline-options.ts';
 import { HermiteSegment } from './hermite-segment.ts';
-import { type InterpolateOptions, interpolateData } from './interpolate.ts';
 import { type SplineJSON, splineOptionsFromJSON, splineToJSON } from './io/json.ts';
-import { drawTo, type PathSink, type PolylineSink } from './io/path-sink.ts';
+import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
 import { type SVGPathOptions, toSVGPath } from './io/svg-write.ts';
 import {
   splineLength,
@@ -31,69 +46,15 @@ import {
   nearest as splineNearest,
   nearestSegment as splineNearestSegment,
 } from './measure/nearest.ts';
-import {
-  createSplineData,
-  evaluate,
-  type Location,
-  locate,
-  type SplineData,
-  sampleAt,
-  sampleUniform,
-  segmentCountOf,
-} from './spline-data.ts';
-import { extractPiece, insertKnotData, reverseData } from './spline-edit.ts';
-import {
-  arrayLike,
-  describe,
-  finiteEntries,
-  finiteNumber,
-  knownKeys,
-  oneOf,
-  readKnots,
-  readPoints,
-  readVector,
-} from './validate.ts';
+import { type InterpolateOptions, interpolateData } from './tangents/interpolate.ts';
 
-/** Options of the `HermiteSpline` constructor: points with explicit tangents dP/du. */
-export interface HermiteSplineOptions {
-  /** The points, all of one dimension ≥ 1; at least 2. */
-  readonly points: ArrayLike<ArrayLike<number>>;
-  /** One tangent per point; every join is then C1. Give this, or both `inTangents` and `outTangents`. */
-  readonly tangents?: ArrayLike<ArrayLike<number>>;
-  /** Incoming tangents, one per point (the end of segment i−1). */
-  readonly inTangents?: ArrayLike<ArrayLike<number>>;
-  /** Outgoing tangents, one per point (the start of segment i). */
-  readonly outTangents?: ArrayLike<ArrayLike<number>>;
-  /** Strictly increasing knots: one per point, one more when closed. Default 0, 1, 2, …. */
-  readonly knots?: ArrayLike<number>;
-  /** Whether a last segment joins the last point back to the first. Default false. */
-  readonly closed?: boolean;
-}
+export type { HermiteSplineOptions } from './core/spline-options.ts';
 
 /** Which tangent of a knot to change: the incoming one, the outgoing one, or both. */
 export type TangentSide = 'in' | 'out' | 'both';
 
-/**
- * Rejects data whose power coefficients overflow (finite input can still do so, e.g. tangents of 1e308 over a knot
- * interval of 10), so that no evaluation can return NaN or Infinity silently.
- */
-function checkFinite(data: SplineData): SplineData {
-  const c = data.coefficients;
-  for (let j = 0; j < c.length; j++) {
-    if (!Number.isFinite(c[j]!)) {
-      const segment = Math.floor(j / (4 * data.dimension));
-      throw new RangeError(
-        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${c[j]})`,
-      );
-    }
-  }
-  return data;
-}
-
 /** Module-private key for wrapping validated data without copying or re-checking. */
 const DATA: unique symbol = Symbol('SplineData');
-
-const CONSTRUCTOR_OPTIONS = ['points', 'tangents', 'inTangents', 'outTangents', 'knots', 'closed'];
 
 function checkOrder(order: unknown): number {
   if (typeof order !== 'number' || !Number.isInteger(order) || order < 0) {
@@ -141,45 +102,8 @@ export class HermiteSpline {
    */
   constructor(options: HermiteSplineOptions) {
     const wrapped = (options as { [DATA]?: SplineData } | null)?.[DATA];
-    this.#data = wrapped ?? HermiteSpline.#validate(options);
-  }
-
-  static #validate(options: HermiteSplineOptions): SplineData {
-    if (options === null || typeof options !== 'object') {
-      throw new TypeError(`options must be an object, got ${describe(options)}`);
-    }
-    knownKeys(options, 'options', CONSTRUCTOR_OPTIONS);
-    if (options.closed !== undefined && typeof options.closed !== 'boolean') {
-      throw new TypeError(`options.closed must be a boolean, got ${describe(options.closed)}`);
-    }
-    const closed = options.closed === true;
-    const { data: points, count, dimension } = readPoints(options.points, 'points', 2);
-    const tangents = (value: unknown, name: string): Float64Array => {
-      const list = arrayLike(value, name);
-      if (list.length !== count)
-        throw new RangeError(`${name} must hold ${count} tangents, one per point, got ${list.length}`);
-      return readPoints(list, name, count, `${count} points`, dimension).data;
-    };
-    const split = options.inTangents !== undefined || options.outTangents !== undefined;
-    if (options.tangents !== undefined && split) {
-      throw new TypeError('give either tangents, or inTangents and outTangents, not both');
-    }
-    let inTangents: Float64Array;
-    let outTangents: Float64Array;
-    if (options.tangents !== undefined) {
-      inTangents = outTangents = tangents(options.tangents, 'tangents');
-    } else if (options.inTangents !== undefined && options.outTangents !== undefined) {
-      inTangents = tangents(options.inTangents, 'inTangents');
-      outTangents = tangents(options.outTangents, 'outTangents');
-    } else {
-      throw new TypeError('tangents are required: give tangents, or both inTangents and outTangents');
-    }
-    const knotCount = closed ? count + 1 : count;
-    const knots =
-      options.knots === undefined
-        ? Float64Array.from({ length: knotCount }, (_, i) => i)
-        : readKnots(options.knots, 'knots', knotCount);
-    return checkFinite(createSplineData(dimension, closed, knots, points, inTangents, outTangents));
+    this.#data = wrapped ?? splineDataFromOptions(options);
+    attachSplineData(this, this.#data);
   }
 
   /** @internal Wraps validated data; for modules of this library only (not exported from index.ts). */
@@ -639,4 +563,40 @@ export class HermiteSpline {
  */
 export function dataOf(spline: HermiteSpline): SplineData {
   return readData(spline);
+}
+
+/**
+ * Parses SVG path data into cubic Hermite splines, one per subpath that draws something.
+ *
+ * Conversion, with the current point P0 and knots 0, 1, 2, … (h = 1, so tangents dP/du are per unit of t):
+ * - C/S (S reflects the previous C/S control, else uses P0): exact, R0 = 3(B1 − B0), R1 = 3(B3 − B2) (formulas.md F2);
+ * - Q/T (T reflects the previous Q/T control, else uses P0): exact degree elevation, R0 = 2(Q1 − Q0),
+ *   R1 = 2(Q2 − Q1);
+ * - L/H/V and a closing Z line: exact, a straight segment with R0 = R1 = P1 − P0 (uniform speed);
+ * - A: §F.6.5 endpoint → center form, then n equal pieces of angle δ ≤ 90° with handles 4/3·tan(δ/4), n the fewest
+ *   with max(rx, ry)·2sin⁶(δ/4)/(27cos²(δ/4)) ≤ tolerance (see svg-arc.ts); a zero radius is a line, equal end
+ *   points omit the arc (§F.6.2), negative radii count by absolute value and too-small radii are scaled up (§F.6.6).
+ * Each drawn command (each arc piece) is one segment; points carry separate in and out tangents, so corners stay
+ * corners (G0 joins). `Z` closes the subpath: a closing line of nonzero length becomes a segment and the spline is
+ * `closed: true` (a single segment that returns to its start gets a zero-length closing segment, since a closed spline
+ * has ≥ 2 points). A command after `Z` starts a new subpath at the same start point, as SVG says.
+ *
+ * Degenerate input: empty or all-whitespace `d` gives `[]`; a subpath that draws nothing (only a moveto, or `M x y Z`)
+ * gives no spline; zero-length drawn commands (`L` to the current point) stay, as zero-length segments.
+ *
+ * Accuracy: every command but A is exact up to one rounding per tangent coordinate; arcs are within `tolerance`
+ * (plus rounding) of the true ellipse. Cost O(d.length + segments).
+ * @throws SyntaxError for malformed path data, with the character offset (0-based, UTF-16) and what was expected:
+ *   `fromSVGPath: expected a number at offset 12, found "x"`.
+ * @throws RangeError when `d` is longer than {@link MAX_SVG_PATH_LENGTH}, more than {@link MAX_SVG_SEGMENTS} segments
+ *   would be built, or a number or resolved coordinate is beyond ±{@link MAX_SVG_COORDINATE} (e.g. `1e999`), with
+ *   its offset; TypeError when `d` is not a string; TypeError / RangeError for bad options.
+ * @example
+ * ```ts
+ * const [s] = fromSVGPath('M0 0 C1 1 2 1 3 0 L3 -1 Z');
+ * s.closed; // true: 3 points, 3 segments (the curve, the line, the closing line)
+ * ```
+ */
+export function fromSVGPath(d: string, options?: SVGParseOptions): HermiteSpline[] {
+  return parseSVGPathData(d, options).map((data) => HermiteSpline.fromData(data));
 }

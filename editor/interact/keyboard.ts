@@ -4,9 +4,10 @@
  * {@link SHORTCUTS}; the help dialog and the README list the same keys.
  * @module
  */
-import { isEditable } from '../panels/dom.ts';
+
 import type { Actions } from './actions.ts';
 import type { EditorContext } from './context.ts';
+import { isEditable } from './focus.ts';
 
 /** The shortcuts, for the help dialog: [keys, what they do]. */
 export const SHORTCUTS: readonly (readonly [string, string])[] = [

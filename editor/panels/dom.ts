@@ -95,13 +95,6 @@ export function bindRadio(group: HTMLElement, attr: string, pick: (value: string
   });
 }
 
-/** Whether keys typed now go to a text field (where shortcuts must not act). */
-export function isEditable(el: Element | null): boolean {
-  if (!el) return false;
-  if (el instanceof HTMLInputElement) return !['checkbox', 'radio', 'button', 'range'].includes(el.type);
-  return el instanceof HTMLTextAreaElement || el instanceof HTMLSelectElement || (el as HTMLElement).isContentEditable;
-}
-
 /** Saves `blob` as a file named `name` (a temporary link; the object URL is revoked after the download starts). */
 export function download(name: string, blob: Blob): void {
   const url = URL.createObjectURL(blob);

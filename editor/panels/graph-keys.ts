@@ -4,8 +4,9 @@
  * canvas has focus; the others (undo, redo, open, save, M, ?) fall through to the global handler.
  * @module
  */
+
+import { isEditable } from '../interact/focus.ts';
 import { KEY_INTERPS, KEY_MODES } from '../model/types.ts';
-import { isEditable } from './dom.ts';
 
 /** Graph mode's shortcuts, for the help dialog and the README: [keys, what they do]. */
 export const GRAPH_SHORTCUTS: readonly (readonly [string, string])[] = [

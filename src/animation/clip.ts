@@ -7,7 +7,7 @@
  * `'arm/rotation'` animates the rotation of the node named `arm`. `importGLTF` names tracks the same way.
  * @module
  */
-import { describe, finiteNumber, knownKeys } from '../validate.ts';
+import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import { KeyframeTrack } from './keyframe-track.ts';
 import type { TrackJSON } from './track-json.ts';
 

@@ -20,8 +20,9 @@
  * `cubic-bezier()` export and import are in `cubic-bezier.ts`.
  * @module
  */
+
+import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
-import { describe, finiteNumber, knownKeys } from '../validate.ts';
 import { KeyframeTrack, trackData } from './keyframe-track.ts';
 import { evaluateSegment, locateSegment, type TrackData } from './track-eval.ts';
 import { type WrapLocation, wrapTime } from './wrap.ts';

@@ -4,7 +4,7 @@
  * (formulas.md F16) — or a Hermite one when the time handles are at ⅓ and ⅔ (F2).
  * @module
  */
-import { finiteNumber, numberInRange } from '../validate.ts';
+import { finiteNumber, numberInRange } from '../base/validate.ts';
 import { checkEasingTrack, formatNumber } from './css-easing.ts';
 import { KeyframeTrack } from './keyframe-track.ts';
 

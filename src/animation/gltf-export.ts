@@ -20,9 +20,9 @@
  *   clip's duration. Other viewers ignore them; `importGLTF` reads them back.
  * @module
  */
-import { encodeBase64 } from './base64.ts';
+import { encodeBase64 } from '../io/base64.ts';
+import { writeGLB } from '../io/glb.ts';
 import { Clip, parseTrackName, type TrackTarget } from './clip.ts';
-import { writeGLB } from './glb.ts';
 import { KeyframeTrack, trackData } from './keyframe-track.ts';
 import { DEFAULT_WEIGHT } from './track-options.ts';
 

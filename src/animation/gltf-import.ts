@@ -14,12 +14,13 @@
  * above `MAX_GLTF_BYTES`. Channels without a target node are skipped, as the specification says.
  * @module
  */
+
+import { GLB_MAGIC, MAX_GLTF_BYTES, parseJSONText, readGLB } from '../io/glb.ts';
+import { decodeUTF8 } from '../io/utf8.ts';
 import { Clip, TARGET_PATHS, type TargetPath } from './clip.ts';
-import { GLB_MAGIC, MAX_GLTF_BYTES, parseJSONText, readGLB } from './glb.ts';
 import { arrayAt, GLTFReader, indexAt, type JSONObject, objectAt } from './gltf-read.ts';
 import { KeyframeTrack } from './keyframe-track.ts';
 import { type Interpolation, readWrap, type TrackWrap } from './track-options.ts';
-import { decodeUTF8 } from './utf8.ts';
 
 /** Options of {@link importGLTF}. */
 export interface ImportGLTFOptions {

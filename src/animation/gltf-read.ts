@@ -5,8 +5,8 @@
  * Not supported (a clear error): sparse accessors and external (non-`data:`) buffer URIs.
  * @module
  */
-import { decodeBase64 } from './base64.ts';
-import { MAX_GLTF_BYTES } from './glb.ts';
+import { decodeBase64 } from '../io/base64.ts';
+import { MAX_GLTF_BYTES } from '../io/glb.ts';
 
 /** A glTF JSON object; only the properties read here are typed. */
 export type JSONObject = Record<string, unknown>;

@@ -4,7 +4,7 @@
  * (vectors) and `quaternion.ts` (rotations), the options in `track-options.ts`.
  * @module
  */
-import { describe, finiteNumber } from '../validate.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
 import { resolveRotationTangents } from './quaternion.ts';
 import { resolveVectorTangents } from './tangent-modes.ts';
 import { createTrackData, evaluateTrack, locateSegment, type TrackCursor, type TrackData } from './track-eval.ts';

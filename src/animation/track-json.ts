@@ -3,7 +3,7 @@
  * JSON's shortest decimal form), and its strict reader.
  * @module
  */
-import { arrayLike, describe, knownKeys } from '../validate.ts';
+import { arrayLike, describe, knownKeys } from '../base/validate.ts';
 import type { TrackData } from './track-eval.ts';
 import {
   INTERPOLATIONS,

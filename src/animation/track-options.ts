@@ -18,7 +18,7 @@ import {
   readKnots,
   readPerPoint,
   readPoints,
-} from '../validate.ts';
+} from '../base/validate.ts';
 
 /** How a segment goes from its key to the next: `'hermite'` (cubic, the default), `'linear'` or `'step'`. */
 export type Interpolation = 'hermite' | 'linear' | 'step';

@@ -13,8 +13,9 @@
  * Wrap modes are not keyframes; {@link webAnimationTiming} gives the matching timing options.
  * @module
  */
+
+import { describe } from '../base/validate.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
-import { describe } from '../validate.ts';
 import { KeyframeTrack, trackData } from './keyframe-track.ts';
 
 /** One Web Animations keyframe. `value` is a number for 1-D tracks and an array otherwise. */

@@ -19,10 +19,17 @@
  * `spline` and optional `interpolation` and `meta`. Anything else — `__proto__`, `constructor` and `prototype`
  * included — is rejected with its JSON path, before any value is used. The reader's depth is fixed by this schema, so
  * no input nesting makes it recurse. Limits: `JSON_LIMITS`.
+ *
+ * This reader returns data: each spline is built by a `wrap` function that the facade gives (`HermiteSpline`'s),
+ * and a spline given to the writers is read back with {@link splineDataOf}. The public functions live beside the
+ * facade, in `hermite-document.ts`.
  * @module
  */
-import { dataOf, HermiteSpline } from '../spline.ts';
-import { describe } from '../validate.ts';
+
+import { describe } from '../base/validate.ts';
+import type { SplineData } from '../core/spline-data.ts';
+import { type SplineHandle, splineDataOf } from '../core/spline-handle.ts';
+import { splineDataFromOptions } from '../core/spline-options.ts';
 import {
   checkWritable,
   JSON_VERSION,
@@ -40,27 +47,23 @@ export type { JSONMeta, JSONPrimitive, SplineInterpolation } from './json-entry.
 /** The `format` of a document. */
 export const DOCUMENT_FORMAT = 'hermite';
 
-/** One named spline of a document, as given to {@link createDocument}. */
-export interface HermiteDocumentEntryInit {
+/** One named spline of a document, as given to `createDocument`; `S` is the facade's spline class. */
+export interface DocumentEntryInit<S extends SplineHandle> {
   /** 1 to `JSON_LIMITS.maxNameLength` characters, unique in the document. */
   readonly name: string;
   /** The spline. */
-  readonly spline: HermiteSpline;
+  readonly spline: S;
   /** The tangent rule that made it, if any. */
   readonly interpolation?: SplineInterpolation;
   /** The application's notes. */
   readonly meta?: JSONMeta;
 }
 
-/** One named spline of a {@link HermiteDocument} (frozen). */
-export type HermiteDocumentEntry = HermiteDocumentEntryInit;
-
 /**
- * A validated, frozen document: what {@link parseDocument} and {@link createDocument} return and
- * {@link documentToJSON} writes. It has the shape of {@link HermiteDocumentJSON} with a `HermiteSpline` in place of
- * each spline's JSON form.
+ * A validated, frozen document: what `parseDocument` and `createDocument` return and `documentToJSON` writes. It has
+ * the shape of {@link HermiteDocumentJSON} with a spline (`S`, the facade's class) in place of each spline's JSON form.
  */
-export interface HermiteDocument {
+export interface DocumentOf<S extends SplineHandle> {
   /** Always `'hermite'`. */
   readonly format: typeof DOCUMENT_FORMAT;
   /** Always 1. */
@@ -68,7 +71,7 @@ export interface HermiteDocument {
   /** The document's own notes. */
   readonly meta?: JSONMeta;
   /** The splines, in order; names are unique. */
-  readonly splines: readonly HermiteDocumentEntry[];
+  readonly splines: readonly DocumentEntryInit<S>[];
 }
 
 /** One entry of a {@link HermiteDocumentJSON}. */
@@ -103,11 +106,11 @@ function formatHint(format: string): string {
   return format === SPLINE_FORMAT ? ' (that is a single spline: read it with splineFromJSON)' : '';
 }
 
-/** Builds the spline with the public constructor; its errors (none are expected after the reader) get the path. */
-function build(reader: JSONReader, value: unknown, path: string): HermiteSpline {
+/** Builds the spline with the constructor's checks; their errors (none are expected after the reader) get the path. */
+function build(reader: JSONReader, value: unknown, path: string): SplineData {
   const options: SplineJSONOptions = readSplineJSON(reader, value, path);
   try {
-    return new HermiteSpline(options);
+    return splineDataFromOptions(options);
   } catch (error) {
     if (!(error instanceof TypeError || error instanceof RangeError)) throw error;
     const inner = SPLINE_PATH.exec(error.message)?.[0];
@@ -116,11 +119,20 @@ function build(reader: JSONReader, value: unknown, path: string): HermiteSpline 
   }
 }
 
-/** Reads the entries at `path`: JSON forms of splines (`json`), or `HermiteSpline` instances. */
-function readEntries(reader: JSONReader, value: unknown, path: string, json: boolean): readonly HermiteDocumentEntry[] {
+/** The facade's side of a document: how to wrap read data (`wrap`), or `undefined` to accept given splines. */
+type Wrap<S> = ((data: SplineData) => S) | undefined;
+
+/** Reads the entries at `path`: JSON forms of splines (`wrap` given), or facade splines (`wrap` undefined). */
+function readEntries<S extends SplineHandle>(
+  reader: JSONReader,
+  value: unknown,
+  path: string,
+  wrap: Wrap<S>,
+): readonly DocumentEntryInit<S>[] {
+  const json = wrap !== undefined;
   const list = reader.array(value, path, JSON_LIMITS.maxSplines, 'splines', 'JSON_LIMITS.maxSplines');
   const names = new Map<string, number>();
-  const entries: HermiteDocumentEntry[] = [];
+  const entries: DocumentEntryInit<S>[] = [];
   for (let i = 0; i < list.length; i++) {
     const at = indexPath(path, i);
     const obj = reader.object(list[i], at);
@@ -141,14 +153,18 @@ function readEntries(reader: JSONReader, value: unknown, path: string, json: boo
     names.set(name, i);
     const sPath = keyPath(at, 'spline');
     const s = reader.required(obj, at, 'spline', json ? `a '${SPLINE_FORMAT}' object` : 'a HermiteSpline');
-    let spline: HermiteSpline;
-    if (json) spline = build(reader, s, sPath);
-    else {
-      if (!(s instanceof HermiteSpline)) throw reader.typeError(sPath, 'a HermiteSpline', s);
-      const data = dataOf(s);
+    let spline: S;
+    let data: SplineData;
+    if (wrap !== undefined) {
+      data = build(reader, s, sPath);
+      spline = wrap(data);
+    } else {
+      const given = splineDataOf(s);
+      if (given === undefined) throw reader.typeError(sPath, 'a HermiteSpline', s);
+      data = given;
       checkWritable(data, sPath, reader.root);
       reader.spend(data.count * data.dimension * 3 + data.knots.length, sPath);
-      spline = s;
+      spline = s as S;
     }
     const interpolation = reader.get(obj, 'interpolation');
     const meta = reader.get(obj, 'meta');
@@ -158,7 +174,7 @@ function readEntries(reader: JSONReader, value: unknown, path: string, json: boo
         spline,
         ...(interpolation === undefined
           ? {}
-          : { interpolation: readInterpolation(reader, interpolation, keyPath(at, 'interpolation'), dataOf(spline)) }),
+          : { interpolation: readInterpolation(reader, interpolation, keyPath(at, 'interpolation'), data) }),
         ...(meta === undefined ? {} : { meta: readMeta(reader, meta, keyPath(at, 'meta')) }),
       }),
     );
@@ -166,7 +182,10 @@ function readEntries(reader: JSONReader, value: unknown, path: string, json: boo
   return Object.freeze(entries);
 }
 
-function makeDocument(meta: JSONMeta | undefined, splines: readonly HermiteDocumentEntry[]): HermiteDocument {
+function makeDocument<S extends SplineHandle>(
+  meta: JSONMeta | undefined,
+  splines: readonly DocumentEntryInit<S>[],
+): DocumentOf<S> {
   return Object.freeze({
     format: DOCUMENT_FORMAT,
     version: JSON_VERSION,
@@ -175,100 +194,51 @@ function makeDocument(meta: JSONMeta | undefined, splines: readonly HermiteDocum
   });
 }
 
-/** Reads a whole document (JSON form, or a `HermiteDocument` when `json` is false) at the root. */
-function readDocument(reader: JSONReader, value: unknown, json: boolean): HermiteDocument {
+/** Reads a whole document (JSON form when `wrap` is given, else a document of facade splines) at the root. */
+function readDocument<S extends SplineHandle>(reader: JSONReader, value: unknown, wrap: Wrap<S>): DocumentOf<S> {
   const obj = reader.object(value, '');
   reader.header(obj, '', DOCUMENT_FORMAT, JSON_VERSION, formatHint);
   reader.keys(obj, '', DOCUMENT_KEYS);
-  const splines = readEntries(reader, reader.required(obj, '', 'splines', 'an array of entries'), 'splines', json);
+  const splines = readEntries(reader, reader.required(obj, '', 'splines', 'an array of entries'), 'splines', wrap);
   const meta = reader.get(obj, 'meta');
   return makeDocument(meta === undefined ? undefined : readMeta(reader, meta, 'meta'), splines);
 }
 
-/**
- * Reads one spline's JSON form ({@link SplineJSON}) — a parsed object or JSON text of at most
- * `JSON_LIMITS.maxLength` characters — and builds it with the `HermiteSpline` constructor; the same as
- * `HermiteSpline.fromJSON`. Validation is strict and complete (see `splineOptionsFromJSON`).
- * @throws HermiteJSONTypeError or HermiteJSONRangeError with the JSON `path` of the first error, the message
- *   starting with it (e.g. `knots[3] = 2 must be greater than knots[2] = 2: …`); HermiteJSONSyntaxError for text
- *   that is not JSON.
- * @example
- * ```ts
- * const s = new HermiteSpline({ points: [[0, 0], [1, 1]], tangents: [[1, 0], [0, 1]] });
- * const copy = splineFromJSON(JSON.stringify(splineToJSON(dataOf(s)))); // equal to s, bit for bit
- * ```
- */
-export function splineFromJSON(json: unknown): HermiteSpline {
+/** `splineFromJSON` below the facade: the validated data of one spline's JSON form (an object or JSON text). */
+export function splineDataFromJSON(json: unknown): SplineData {
   const value = typeof json === 'string' ? parseJSONText(json, 'spline') : json;
   return build(new JSONReader('spline'), value, '');
 }
 
-/**
- * Reads a document — a parsed object, or JSON text of at most `JSON_LIMITS.maxLength` characters — strictly: every
- * key known, `format` `'hermite'` and `version` 1, names unique, each spline valid (as `splineFromJSON`), each
- * `interpolation` well-formed and applicable to its spline, each `meta` flat, and the limits of `JSON_LIMITS`.
- * @returns a frozen {@link HermiteDocument}.
- * @throws HermiteJSONTypeError (a wrong kind of value, a missing key) or HermiteJSONRangeError (a bad value, an
- *   unknown or forbidden key, an unknown format or version, a limit) whose `path` is the JSON path of the first
- *   error, e.g. `splines[2].spline.points[5][1]`, and whose message starts with it
- *   (`splines[2].spline.points[5][1] must be a finite number, got "x"`); HermiteJSONSyntaxError (with `position`)
- *   for text that is not JSON.
- * @example
- * ```ts
- * const doc = parseDocument(localStorage.getItem('hermite') ?? '{"format":"hermite","version":1,"splines":[]}');
- * for (const { name, spline } of doc.splines) console.log(name, spline.pointCount);
- * ```
- */
-export function parseDocument(input: unknown): HermiteDocument {
+/** `parseDocument` below the facade: reads a document, each spline built by `wrap` from its validated data. */
+export function readDocumentJSON<S extends SplineHandle>(input: unknown, wrap: (data: SplineData) => S): DocumentOf<S> {
   const value = typeof input === 'string' ? parseJSONText(input, 'document') : input;
-  return readDocument(new JSONReader('document'), value, true);
+  return readDocument(new JSONReader('document'), value, wrap);
 }
 
-/**
- * Makes a document from named splines, validated as {@link parseDocument} validates a file (paths name
- * `entries[i]` and `options.meta`), so that every document made can be written and read back.
- * @param entries at most `JSON_LIMITS.maxSplines`, with unique names.
- * @param options `meta`: the document's own notes.
- * @throws HermiteJSONTypeError / HermiteJSONRangeError as {@link parseDocument}, e.g. for a duplicate name, a
- *   `spline` that is not a `HermiteSpline`, or a spline beyond the limits.
- * @example
- * ```ts
- * const stroke = HermiteSpline.interpolate([[0, 0], [1, 2], [3, 1]], { method: 'catmull-rom', alpha: 0.5 });
- * const doc = createDocument([{ name: 'stroke', spline: stroke, interpolation: { method: 'catmull-rom', alpha: 0.5 } }]);
- * const text = JSON.stringify(documentToJSON(doc));
- * ```
- */
-export function createDocument(
-  entries: readonly HermiteDocumentEntryInit[],
+/** `createDocument` below the facade: validates entries of facade splines into a frozen document. */
+export function createDocumentOf<S extends SplineHandle>(
+  entries: readonly DocumentEntryInit<S>[],
   options: { readonly meta?: JSONMeta } = {},
-): HermiteDocument {
+): DocumentOf<S> {
   const reader = new JSONReader('entries');
   const opts = reader.object(options, 'options');
   reader.keys(opts, 'options', ['meta']);
   const meta = reader.get(opts, 'meta');
-  const splines = readEntries(reader, entries, 'entries', false);
+  const splines = readEntries<S>(reader, entries, 'entries', undefined);
   return makeDocument(meta === undefined ? undefined : readMeta(reader, meta, 'options.meta'), splines);
 }
 
-/**
- * Writes a document as {@link HermiteDocumentJSON}, plain data ready for `JSON.stringify`; each spline as
- * `splineToJSON` writes it. The document is validated first, as {@link createDocument} does.
- * @throws HermiteJSONTypeError / HermiteJSONRangeError for a document that is not valid, with the path.
- * @example
- * ```ts
- * const text = JSON.stringify(documentToJSON(doc));
- * parseDocument(text); // an equal document
- * ```
- */
-export function documentToJSON(doc: HermiteDocument): HermiteDocumentJSON {
-  const valid = readDocument(new JSONReader('document'), doc, false);
+/** `documentToJSON` below the facade: validates a document of facade splines and writes its JSON form. */
+export function documentJSONOf<S extends SplineHandle>(doc: DocumentOf<S>): HermiteDocumentJSON {
+  const valid = readDocument<S>(new JSONReader('document'), doc, undefined);
   return {
     format: DOCUMENT_FORMAT,
     version: JSON_VERSION,
     ...(valid.meta === undefined ? {} : { meta: valid.meta }),
     splines: valid.splines.map((e) => ({
       name: e.name,
-      spline: splineToJSON(dataOf(e.spline)),
+      spline: splineToJSON(splineDataOf(e.spline)!),
       ...(e.interpolation === undefined ? {} : { interpolation: e.interpolation }),
       ...(e.meta === undefined ? {} : { meta: e.meta }),
     })),

@@ -3,10 +3,11 @@
  * `meta`, flat free-form notes. Both are validated strictly and returned frozen; see `json-document.ts`.
  * @module
  */
-import { type InterpolateOptions, interpolateData } from '../interpolate.ts';
-import type { SplineData } from '../spline-data.ts';
+
+import { describe } from '../base/validate.ts';
+import type { SplineData } from '../core/spline-data.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from '../tangents/index.ts';
-import { describe } from '../validate.ts';
+import { type InterpolateOptions, interpolateData } from '../tangents/interpolate.ts';
 import { FORBIDDEN_KEYS, indexPath, JSON_LIMITS, type JSONObject, type JSONReader, keyPath } from './json-read.ts';
 
 /** A value of a `meta` object: a string, a finite number, a boolean or null. */

@@ -7,7 +7,7 @@
  * own-property checks, and never copies an input key onto an object.
  * @module
  */
-import { describe } from '../validate.ts';
+import { describe } from '../base/validate.ts';
 
 /** The size limits of the JSON importers and writers; see {@link JSON_LIMITS}. */
 export interface JSONLimits {

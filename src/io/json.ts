@@ -6,7 +6,7 @@
  * document functions and `splineFromJSON` live in `json-document.ts`.
  * @module
  */
-import type { SplineData } from '../spline-data.ts';
+import type { SplineData } from '../core/spline-data.ts';
 import {
   HermiteJSONRangeError,
   indexPath,

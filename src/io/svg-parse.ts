@@ -1,5 +1,6 @@
 /**
- * SVG path data input: `fromSVGPath(d)` turns the `d` attribute's string into one `HermiteSpline` per subpath.
+ * SVG path data input: `parseSVGPathData(d)` turns the `d` attribute's string into the data of one spline per
+ * subpath (`fromSVGPath` wraps each as a `HermiteSpline`).
  *
  * Grammar: SVG 1.1 §8.3.9 / SVG 2 §9.3.9 path data, all of M m L l H h V v C c S s Q q T t A a Z z, absolute and
  * relative, with implicit repetition (extra pairs after M/m are L/l), compact numbers (`1.5.5` is 1.5, .5; `-1-2`;
@@ -12,10 +13,10 @@
  * @module
  */
 
-import { DEFAULT_TOLERANCE } from '../constants.ts';
-import { HermiteSpline } from '../spline.ts';
-import { createSplineData } from '../spline-data.ts';
-import { describe, finiteNumber, knownKeys } from '../validate.ts';
+import { DEFAULT_TOLERANCE } from '../base/constants.ts';
+import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { createSplineData, type SplineData } from '../core/spline-data.ts';
+import { checkFinite } from '../core/spline-options.ts';
 import { arcPieceCount, centerArcToCubics, endpointToCenter } from './svg-arc.ts';
 
 /**
@@ -93,7 +94,7 @@ class Subpath {
   }
 
   /** The finished spline (open), or a closed one whose last point is dropped because it equals the first. */
-  build(closed: boolean): HermiteSpline {
+  build(closed: boolean): SplineData {
     let { xy, tin, tout } = this;
     if (closed) {
       const n = xy.length - 2;
@@ -118,43 +119,15 @@ class Subpath {
       Float64Array.from(tin),
       Float64Array.from(tout),
     );
-    return HermiteSpline.fromData(data);
+    return checkFinite(data);
   }
 }
 
 /**
- * Parses SVG path data into cubic Hermite splines, one per subpath that draws something.
- *
- * Conversion, with the current point P0 and knots 0, 1, 2, … (h = 1, so tangents dP/du are per unit of t):
- * - C/S (S reflects the previous C/S control, else uses P0): exact, R0 = 3(B1 − B0), R1 = 3(B3 − B2) (formulas.md F2);
- * - Q/T (T reflects the previous Q/T control, else uses P0): exact degree elevation, R0 = 2(Q1 − Q0),
- *   R1 = 2(Q2 − Q1);
- * - L/H/V and a closing Z line: exact, a straight segment with R0 = R1 = P1 − P0 (uniform speed);
- * - A: §F.6.5 endpoint → center form, then n equal pieces of angle δ ≤ 90° with handles 4/3·tan(δ/4), n the fewest
- *   with max(rx, ry)·2sin⁶(δ/4)/(27cos²(δ/4)) ≤ tolerance (see svg-arc.ts); a zero radius is a line, equal end
- *   points omit the arc (§F.6.2), negative radii count by absolute value and too-small radii are scaled up (§F.6.6).
- * Each drawn command (each arc piece) is one segment; points carry separate in and out tangents, so corners stay
- * corners (G0 joins). `Z` closes the subpath: a closing line of nonzero length becomes a segment and the spline is
- * `closed: true` (a single segment that returns to its start gets a zero-length closing segment, since a closed spline
- * has ≥ 2 points). A command after `Z` starts a new subpath at the same start point, as SVG says.
- *
- * Degenerate input: empty or all-whitespace `d` gives `[]`; a subpath that draws nothing (only a moveto, or `M x y Z`)
- * gives no spline; zero-length drawn commands (`L` to the current point) stay, as zero-length segments.
- *
- * Accuracy: every command but A is exact up to one rounding per tangent coordinate; arcs are within `tolerance`
- * (plus rounding) of the true ellipse. Cost O(d.length + segments).
- * @throws SyntaxError for malformed path data, with the character offset (0-based, UTF-16) and what was expected:
- *   `fromSVGPath: expected a number at offset 12, found "x"`.
- * @throws RangeError when `d` is longer than {@link MAX_SVG_PATH_LENGTH}, more than {@link MAX_SVG_SEGMENTS} segments
- *   would be built, or a number or resolved coordinate is beyond ±{@link MAX_SVG_COORDINATE} (e.g. `1e999`), with
- *   its offset; TypeError when `d` is not a string; TypeError / RangeError for bad options.
- * @example
- * ```ts
- * const [s] = fromSVGPath('M0 0 C1 1 2 1 3 0 L3 -1 Z');
- * s.closed; // true: 3 points, 3 segments (the curve, the line, the closing line)
- * ```
+ * `fromSVGPath` below the facade: the validated data of each subpath's spline (the facade in `spline.ts` wraps
+ * them and documents the conversion, its accuracy and its errors).
  */
-export function fromSVGPath(d: string, options?: SVGParseOptions): HermiteSpline[] {
+export function parseSVGPathData(d: string, options?: SVGParseOptions): SplineData[] {
   if (typeof d !== 'string') throw new TypeError(`fromSVGPath: d must be a string, got ${describe(d)}`);
   if (d.length > MAX_SVG_PATH_LENGTH) {
     throw new RangeError(
@@ -182,7 +155,7 @@ class Parser {
   readonly #s: string;
   readonly #tolerance: number;
   #i = 0;
-  readonly #out: HermiteSpline[] = [];
+  readonly #out: SplineData[] = [];
   #path = new Subpath();
   #segments = 0;
   // Current point, subpath start, and the reflected control of the previous command (for S and T).
@@ -202,7 +175,7 @@ class Parser {
     this.#tolerance = tolerance;
   }
 
-  run(): HermiteSpline[] {
+  run(): SplineData[] {
     const s = this.#s;
     this.#skipWsp();
     if (this.#i >= s.length) return this.#out;

@@ -4,9 +4,9 @@
  * @module
  */
 
-import type { SplineData } from '../spline-data.ts';
-import { describe, knownKeys } from '../validate.ts';
-import { drawTo, type PathSink } from './path-sink.ts';
+import { describe, knownKeys } from '../base/validate.ts';
+import { drawTo, type PathSink } from '../core/path-sink.ts';
+import type { SplineData } from '../core/spline-data.ts';
 
 /** The most fractional digits `digits` may ask for (a double has at most 17 significant decimal digits). */
 export const MAX_SVG_DIGITS = 20;

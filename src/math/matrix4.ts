@@ -4,7 +4,7 @@
  * @module
  */
 
-import { arrayLike, finiteNumber } from '../validate.ts';
+import { arrayLike, finiteNumber } from '../base/validate.ts';
 
 /**
  * Relative pivot threshold of {@link solve4}: a pivot with |pivot| ≤ SINGULAR_PIVOT·max|a_ij| means the matrix is

@@ -3,9 +3,9 @@
  * `parameterAtLength` with the same error budget (arc-length.ts), in one monotone pass like `sampleByLength`.
  * @module
  */
-import { DEFAULT_ACCURACY } from '../constants.ts';
-import type { SplineData } from '../spline-data.ts';
-import { arrayLike, describe, finiteEntries } from '../validate.ts';
+import { DEFAULT_ACCURACY } from '../base/constants.ts';
+import { arrayLike, describe, finiteEntries } from '../base/validate.ts';
+import type { SplineData } from '../core/spline-data.ts';
 import { arcLengthTable, checkAccuracy, PARTIAL_SHARE, SOLVE_SHARE, TABLE_SHARE } from './arc-length.ts';
 import { Cursor, solveLength } from './arc-length-solve.ts';
 

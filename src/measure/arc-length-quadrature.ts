@@ -34,8 +34,9 @@
  * of the quadratic |β + γy|², and the replacement costs at most 2·|P′(t₀)| per unit t (0 at an exact cusp).
  * @module
  */
+
+import type { SplineData } from '../core/spline-data.ts';
 import { gaussLegendre } from '../math/gauss-legendre.ts';
-import type { SplineData } from '../spline-data.ts';
 import { PLANAR_STATE, planarEllipse, planarSpeedRoots } from './arc-length-ellipse.ts';
 
 /** The rules, as positive halves (Σ w·(f(m + h·x) + f(m − h·x))): orders 4, 8, 16, 24. */

@@ -3,7 +3,7 @@
  * Newton solve that `parameterAtLength` and `sampleByLength` share. Internal to `arc-length.ts`.
  * @module
  */
-import type { SplineData } from '../spline-data.ts';
+import type { SplineData } from '../core/spline-data.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
 import { speedJet, speedSplits } from './arc-length-speed.ts';
 

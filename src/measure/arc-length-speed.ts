@@ -4,7 +4,7 @@
  * of {@link SplineData}), and the squared speed Q(t) = |dP/dt|² is a quartic in t for every dimension.
  * @module
  */
-import { type SplineData, segmentCountOf } from '../spline-data.ts';
+import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 
 /**
  * A speed minimum inside a segment is split at when Q(t_min) ≤ SHARP_MINIMUM·max Q over the segment, i.e. the speed

@@ -17,9 +17,9 @@
  * @see kurbo `ParamCurveArclen` (`arclen`, `inv_arclen`) and `CubicBez::arclen`; paper.js `Curve.getLength`.
  * @module
  */
-import { DEFAULT_ACCURACY } from '../constants.ts';
-import { evaluateSegment, locate, type SplineData, segmentCountOf } from '../spline-data.ts';
-import { describe, finiteNumber } from '../validate.ts';
+import { DEFAULT_ACCURACY } from '../base/constants.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
+import { evaluateSegment, locate, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
 import { Cursor, solveLength } from './arc-length-solve.ts';
 import { speedSplits } from './arc-length-speed.ts';

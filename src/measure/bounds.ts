@@ -9,8 +9,8 @@
  * @module
  */
 
+import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
-import { type SplineData, segmentCountOf } from '../spline-data.ts';
 
 /** The most stationary points one coordinate of one cubic segment can have: the roots of a quadratic. */
 export const MAX_SEGMENT_EXTREMA = 2;

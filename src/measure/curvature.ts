@@ -7,9 +7,9 @@
  * @module
  */
 
+import { arrayLike, describe, finiteEntries, finiteNumber } from '../base/validate.ts';
+import { type Location, locate, locateNear, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
-import { type Location, locate, locateNear, type SplineData, segmentCountOf } from '../spline-data.ts';
-import { arrayLike, describe, finiteEntries, finiteNumber } from '../validate.ts';
 
 /**
  * Relative threshold below which two vectors count as parallel at a point of zero speed (|a × b| ≤ 8ε·|a||b|, a few

@@ -7,8 +7,8 @@
  * @module
  */
 
+import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { type BoxTree, buildBoxTree } from '../math/bbox.ts';
-import { type SplineData, segmentCountOf } from '../spline-data.ts';
 
 /** Pieces per segment are at most 2^MAX_SPLIT_DEPTH = 32: the cap bounds the memory (≈ 1 kB per segment). */
 const MAX_SPLIT_DEPTH = 5;

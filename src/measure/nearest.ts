@@ -16,10 +16,10 @@
  * @module
  */
 
+import { arrayLike, describe, finiteNumber } from '../base/validate.ts';
+import { evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { boxDistanceSq } from '../math/bbox.ts';
 import { polynomialRoots } from '../math/poly-roots.ts';
-import { evaluateSegment, type SplineData, segmentCountOf } from '../spline-data.ts';
-import { arrayLike, describe, finiteNumber } from '../validate.ts';
 import { hierarchyOf } from './nearest-pieces.ts';
 
 /** The nearest point of a spline to a query, with where it lies. */

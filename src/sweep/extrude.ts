@@ -2,13 +2,15 @@
  * `extrude` (a profile swept along a straight line) and `lathe` (a profile revolved about an axis).
  * @module
  */
-import { HermiteSpline } from '../spline.ts';
-import { describe, finiteNumber, knownKeys, readVector } from '../validate.ts';
+
+import { describe, finiteNumber, knownKeys, readVector } from '../base/validate.ts';
+import { createSplineData } from '../core/spline-data.ts';
+import type { SplineHandle } from '../core/spline-handle.ts';
 import { readSpline } from './frames.ts';
 import { ringMesh } from './grid-mesh.ts';
 import { type Mesh, readCount, readWeld } from './mesh.ts';
 import { orientProfile, sampleProfile } from './profile.ts';
-import { type SweepOptions, sweep } from './sweep.ts';
+import { type SweepOptions, sweepData } from './sweep.ts';
 import type { PathTrack } from './track.ts';
 import { cross3, leastAlignedNormal, norm3 } from './vector.ts';
 
@@ -56,8 +58,8 @@ function reversed(track: PathTrack | undefined): PathTrack | undefined {
  * const cube = extrude(square, 1); // 8 corners, 6 faces, closed
  * ```
  */
-export function extrude(profile: HermiteSpline, depth: number, options: ExtrudeOptions = {}): Mesh {
-  readSpline(profile, 'profile', 2);
+export function extrude(profile: SplineHandle, depth: number, options: ExtrudeOptions = {}): Mesh {
+  const profileData = readSpline(profile, 'profile', 2);
   const h = finiteNumber(depth, 'depth');
   if (h === 0) throw new RangeError('depth must be a finite number ≠ 0, got 0');
   if (options === null || typeof options !== 'object') {
@@ -67,24 +69,23 @@ export function extrude(profile: HermiteSpline, depth: number, options: ExtrudeO
   const z0 = Math.min(0, h);
   const z1 = Math.max(0, h);
   const L = z1 - z0;
-  const path = new HermiteSpline({
-    points: [
-      [0, 0, z0],
-      [0, 0, z1],
-    ],
-    tangents: [
-      [0, 0, L],
-      [0, 0, L],
-    ],
-  });
+  const tangents = Float64Array.of(0, 0, L, 0, 0, L);
+  const path = createSplineData(
+    3,
+    false,
+    Float64Array.of(0, 1),
+    Float64Array.of(0, 0, z0, 0, 0, z1),
+    tangents,
+    tangents,
+  );
   const sweepOptions: SweepOptions = {
     ...options,
     ...(options.samples === undefined && options.tolerance === undefined ? { samples: 2 } : {}),
-    caps: options.caps ?? profile.closed,
+    caps: options.caps ?? profileData.closed,
     normal: [1, 0, 0],
     ...(h < 0 ? { scale: reversed(options.scale), roll: reversed(options.roll) } : {}),
   };
-  return sweep(profile, path, sweepOptions);
+  return sweepData(profileData, path, sweepOptions);
 }
 
 /** Options of {@link lathe}. */
@@ -129,7 +130,7 @@ const LATHE_OPTIONS = ['angle', 'origin', 'profileSamples', 'tolerance', 'caps',
  * ```
  */
 export function lathe(
-  profile: HermiteSpline,
+  profile: SplineHandle,
   axis: ArrayLike<number>,
   segments: number,
   options: LatheOptions = {},
@@ -150,7 +151,7 @@ export function lathe(
   const origin = options.origin === undefined ? new Float64Array(3) : readVector(options.origin, 'options.origin', 3);
   const caps = options.caps ?? false;
   if (typeof caps !== 'boolean') throw new TypeError(`options.caps must be a boolean, got ${describe(caps)}`);
-  if (caps && (!profile.closed || full)) {
+  if (caps && (!data.closed || full)) {
     throw new RangeError('options.caps needs a closed profile and a partial revolution (angle < 2π)');
   }
   const weld = readWeld(options.weld, 'options.weld');
@@ -163,9 +164,8 @@ export function lathe(
   const count =
     options.profileSamples === undefined
       ? undefined
-      : readCount(options.profileSamples, 'options.profileSamples', profile.closed ? 3 : 2);
-  const oriented = orientProfile(profile, data);
-  const stations = sampleProfile(readSpline(oriented, 'profile', 2), {
+      : readCount(options.profileSamples, 'options.profileSamples', data.closed ? 3 : 2);
+  const stations = sampleProfile(orientProfile(data), {
     ...(count !== undefined ? { count } : tolerance !== undefined ? { tolerance } : {}),
   });
   const e1 = leastAlignedNormal(new Float64Array(3), 0, a, 0);

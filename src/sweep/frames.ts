@@ -11,11 +11,12 @@
  *   a curve", Amer. Math. Monthly 82(3), 1975.
  * @module
  */
+
+import { arrayLike, describe, finiteNumber, knownKeys, oneOf, readVector } from '../base/validate.ts';
+import type { SplineData } from '../core/spline-data.ts';
+import { type SplineHandle, splineDataOf } from '../core/spline-handle.ts';
 import { lengthAt, splineLength } from '../measure/arc-length.ts';
-import { dataOf, HermiteSpline } from '../spline.ts';
-import type { SplineData } from '../spline-data.ts';
 import type { TangentMethod } from '../tangents/index.ts';
-import { arrayLike, describe, finiteNumber, knownKeys, oneOf, readVector } from '../validate.ts';
 import { type PathTrack, readTrack, readTrackMethod } from './track.ts';
 import { Transport } from './transport.ts';
 import { cross3, dot3, norm3, normalize3 } from './vector.ts';
@@ -57,11 +58,12 @@ const CLOSURES: readonly FrameClosure[] = ['length', 'parameter', 'none'];
 
 /** Checks that `value` is a 3-D `HermiteSpline` (or of `dimension`) and returns its data. */
 export function readSpline(value: unknown, name: string, dimension: number): SplineData {
-  if (!(value instanceof HermiteSpline)) throw new TypeError(`${name} must be a HermiteSpline, got ${describe(value)}`);
-  if (value.dimension !== dimension) {
-    throw new RangeError(`${name} must be a ${dimension}-D spline, got dimension ${value.dimension}`);
+  const data = splineDataOf(value);
+  if (data === undefined) throw new TypeError(`${name} must be a HermiteSpline, got ${describe(value)}`);
+  if (data.dimension !== dimension) {
+    throw new RangeError(`${name} must be a ${dimension}-D spline, got dimension ${data.dimension}`);
   }
-  return dataOf(value);
+  return data;
 }
 
 /** Reads finite parameters (at least one), non-decreasing when `sorted`. @throws naming `name[j]`. */
@@ -248,7 +250,7 @@ export function readFrameOptions(options: RotationMinimizingFrameOptions, data: 
  * ```
  */
 export function rotationMinimizingFrames(
-  path: HermiteSpline,
+  path: SplineHandle,
   us: ArrayLike<number>,
   options: RotationMinimizingFrameOptions = {},
 ): Frames {

@@ -4,8 +4,9 @@
  * @see do Carmo, *Differential Geometry of Curves and Surfaces*, §1-5 (the Frenet trihedron).
  * @module
  */
-import type { HermiteSpline } from '../spline.ts';
-import { type Location, locate, type SplineData } from '../spline-data.ts';
+
+import { type Location, locate, type SplineData } from '../core/spline-data.ts';
+import type { SplineHandle } from '../core/spline-handle.ts';
 import { completeFrames, type Frames, readParameters, readSpline } from './frames.ts';
 import { firstDirection, reflectStep } from './transport.ts';
 import {
@@ -98,9 +99,12 @@ function frenetAt(data: SplineData, s: number, t: number, left: boolean, T: Floa
  * frenetFrames(helix, [8]).normals; // ≈ towards the axis: (−cos 2, −sin 2, 0)
  * ```
  */
-export function frenetFrames(path: HermiteSpline, us: ArrayLike<number>): Frames {
-  const data = readSpline(path, 'path', 3);
-  const list = readParameters(us, 'us', false);
+export function frenetFrames(path: SplineHandle, us: ArrayLike<number>): Frames {
+  return frenetFramesOf(readSpline(path, 'path', 3), readParameters(us, 'us', false));
+}
+
+/** {@link frenetFrames} on validated data and parameters. */
+export function frenetFramesOf(data: SplineData, list: Float64Array): Frames {
   const m = list.length;
   const tangents = new Float64Array(3 * m);
   const normals = new Float64Array(3 * m);

@@ -10,7 +10,7 @@
  *   accessors, §3.7.2.1 mesh attributes, §4.4 GLB file format).
  * @module
  */
-import { describe } from '../validate.ts';
+import { describe } from '../base/validate.ts';
 import { checkMesh, type Mesh } from './mesh.ts';
 
 /** The largest `.glb` {@link parseGLB} accepts, 2³⁰ bytes (1 GiB); larger input throws a RangeError. */

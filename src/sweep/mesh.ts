@@ -3,7 +3,7 @@
  * readers take: `Float32Array` positions, normals and uvs plus `Uint32Array` indices (STYLE.md item 22).
  * @module
  */
-import { describe } from '../validate.ts';
+import { describe } from '../base/validate.ts';
 
 /**
  * An indexed triangle mesh. Vertex i has position `positions[3i..3i+3)`, unit normal `normals[3i..3i+3)` and texture

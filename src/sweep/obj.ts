@@ -4,7 +4,7 @@
  *   and `f` statements; indices are 1-based, negative ones count back from the end).
  * @module
  */
-import { describe } from '../validate.ts';
+import { describe } from '../base/validate.ts';
 import { checkMesh, type Mesh } from './mesh.ts';
 
 /** The longest OBJ text {@link parseOBJ} accepts, 2²⁸ characters (256 MiB); longer input throws a RangeError. */

@@ -15,7 +15,7 @@
  *   computer-aided design of space forms", MIT MAC-TR-41, 1967; Farin, *Curves and Surfaces for CAGD*, §16.
  * @module
  */
-import { arrayLike, describe, finiteNumber, knownKeys } from '../validate.ts';
+import { arrayLike, describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import type { Mesh } from './mesh.ts';
 import { type SurfaceEvaluator, surfaceNormal, tessellateSurface } from './surface-mesh.ts';
 import { DERIVATIVE_NOISE } from './vector.ts';

@@ -3,9 +3,10 @@
  * tangents (so corners keep both sides) and arc-length texture coordinates; and the profile's orientation.
  * @module
  */
+
+import { evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
+import { reverseData } from '../core/spline-edit.ts';
 import { lengthAt, parameterAtLength, splineLength } from '../measure/arc-length.ts';
-import type { HermiteSpline } from '../spline.ts';
-import { evaluateSegment, type SplineData, segmentCountOf } from '../spline-data.ts';
 import { segmentDirection } from './vector.ts';
 
 /** Default number of pieces per profile segment when neither a count nor a tolerance is given. */
@@ -67,8 +68,8 @@ export function signedArea2(data: SplineData): number {
  * its right-hand side, where normals point, is the outside); a clockwise one is reversed. Open and zero-area
  * profiles are kept.
  */
-export function orientProfile(profile: HermiteSpline, data: SplineData): HermiteSpline {
-  return data.closed && signedArea2(data) < 0 ? profile.reverse() : profile;
+export function orientProfile(data: SplineData): SplineData {
+  return data.closed && signedArea2(data) < 0 ? reverseData(data) : data;
 }
 
 function pieceCounts(data: SplineData, sampling: ProfileSampling, cumulative: Float64Array): Int32Array {

@@ -14,10 +14,11 @@
  *   §16.3.
  * @module
  */
-import { type InterpolateOptions, interpolateData } from '../interpolate.ts';
-import { locateInKnots } from '../spline-data.ts';
+
+import { arrayLike, describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { locateInKnots } from '../core/spline-data.ts';
 import type { TangentMethod } from '../tangents/index.ts';
-import { arrayLike, describe, finiteNumber, knownKeys } from '../validate.ts';
+import { type InterpolateOptions, interpolateData } from '../tangents/interpolate.ts';
 import type { Mesh } from './mesh.ts';
 import { readWeld } from './mesh.ts';
 import { bicubicInto, geometryScale, HermitePatch } from './patch.ts';

@@ -2,13 +2,14 @@
  * `sweep`: a 2-D profile carried along a 3-D path in moving frames, as an indexed triangle mesh.
  * @module
  */
+
+import { describe, finiteNumber, knownKeys, oneOf } from '../base/validate.ts';
+import { evaluate, evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
+import type { SplineHandle } from '../core/spline-handle.ts';
 import { lengthAt, sampleByLength, splineLength } from '../measure/arc-length.ts';
-import type { HermiteSpline } from '../spline.ts';
-import { evaluate, evaluateSegment, type SplineData, segmentCountOf } from '../spline-data.ts';
 import type { TangentMethod } from '../tangents/index.ts';
-import { describe, finiteNumber, knownKeys, oneOf } from '../validate.ts';
 import { type FrameClosure, type Frames, readFrameOptions, readSpline, rollFrames, transportFrames } from './frames.ts';
-import { frenetFrames } from './frenet.ts';
+import { frenetFramesOf } from './frenet.ts';
 import { ringMesh } from './grid-mesh.ts';
 import { type Mesh, readCount, readWeld } from './mesh.ts';
 import { MAX_SWEEP_SAMPLES, orientProfile, sampleProfile } from './profile.ts';
@@ -175,9 +176,12 @@ function refineByTurn(data: SplineData, us: Float64Array, frames: Frames, maxTur
  * tube.indices.length / 3; // triangles
  * ```
  */
-export function sweep(profile: HermiteSpline, path: HermiteSpline, options: SweepOptions = {}): Mesh {
-  readSpline(profile, 'profile', 2);
-  const data = readSpline(path, 'path', 3);
+export function sweep(profile: SplineHandle, path: SplineHandle, options: SweepOptions = {}): Mesh {
+  return sweepData(readSpline(profile, 'profile', 2), readSpline(path, 'path', 3), options);
+}
+
+/** {@link sweep} on validated data: a 2-D profile and a 3-D path. */
+export function sweepData(profileData: SplineData, data: SplineData, options: SweepOptions): Mesh {
   if (options === null || typeof options !== 'object') {
     throw new TypeError(`options must be an object, got ${describe(options)}`);
   }
@@ -194,7 +198,7 @@ export function sweep(profile: HermiteSpline, path: HermiteSpline, options: Swee
   }
   const caps = options.caps === undefined ? false : options.caps;
   if (typeof caps !== 'boolean') throw new TypeError(`options.caps must be a boolean, got ${describe(caps)}`);
-  if (caps && !profile.closed) throw new RangeError('options.caps needs a closed profile');
+  if (caps && !profileData.closed) throw new RangeError('options.caps needs a closed profile');
   if (caps && data.closed) throw new RangeError('options.caps: a closed path has no ends to cap');
   const weld = readWeld(options.weld, 'options.weld');
   const { normal, roll, closure } = readFrameOptions(options, data);
@@ -206,14 +210,13 @@ export function sweep(profile: HermiteSpline, path: HermiteSpline, options: Swee
   const profileCount =
     options.profileSamples === undefined
       ? undefined
-      : readCount(options.profileSamples, 'options.profileSamples', profile.closed ? 3 : 2);
-  const oriented = orientProfile(profile, readSpline(profile, 'profile', 2));
-  const stations = sampleProfile(readSpline(oriented, 'profile', 2), {
+      : readCount(options.profileSamples, 'options.profileSamples', profileData.closed ? 3 : 2);
+  const stations = sampleProfile(orientProfile(profileData), {
     ...(profileCount !== undefined ? { count: profileCount } : tolerance !== undefined ? { tolerance } : {}),
   });
 
   const framesAt = (us: Float64Array): Frames => {
-    const frames = frameKind === 'rmf' ? transportFrames(data, us, normal, closure) : frenetFrames(path, us);
+    const frames = frameKind === 'rmf' ? transportFrames(data, us, normal, closure) : frenetFramesOf(data, us);
     if (roll !== undefined) rollFrames(frames, us, roll);
     return frames;
   };

@@ -4,17 +4,18 @@
  * parameter u.
  * @module
  */
-import { HermiteSpline } from '../spline.ts';
-import type { SplineData } from '../spline-data.ts';
+
+import { arrayLike, describe, finiteNumber, oneOf } from '../base/validate.ts';
+import { createSplineData, evaluate, type SplineData } from '../core/spline-data.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from '../tangents/index.ts';
-import { arrayLike, describe, finiteNumber, oneOf } from '../validate.ts';
+import { interpolateData } from '../tangents/interpolate.ts';
 
 /**
  * A scalar quantity along a path, as a function of the path parameter u:
  * - a number: constant;
  * - one number per knot of the path (n values for an open path; n for a closed one, or n + 1 where the last is the
  *   value at u_N, which may differ from the first: for roll, a net winding), interpolated by a 1-D
- *   {@link HermiteSpline} over the path's own knots with the track's tangent rule (default `'catmull-rom'`, with
+ *   `HermiteSpline` over the path's own knots with the track's tangent rule (default `'catmull-rom'`, with
  *   natural ends on an open path and periodic on a closed one; a rule that needs more points than there are falls
  *   back to `'natural'`). Outside [u_0, u_N] an open path's track is held at its end values; a closed one wraps, the
  *   winding (last − first) added once per turn;
@@ -89,8 +90,9 @@ export function readTrack(
   const points = Array.from({ length: n }, (_, i) => [values[i]! - (winding * (knots[i]! - u0)) / period]);
   const rule = TANGENT_RULES[method];
   const enough = n >= (closed ? rule.minPointsClosed : rule.minPoints);
-  const spline = HermiteSpline.interpolate(points, { method: enough ? method : 'natural', knots, closed });
+  const r = interpolateData(points, { method: enough ? method : 'natural', knots, closed });
+  const spline = createSplineData(1, closed, r.knots, r.points, r.tangents.inTangents, r.tangents.outTangents);
   const out = new Float64Array(1);
-  if (closed) return (u) => spline.point(u, out)[0]! + (winding * (u - u0)) / period;
-  return (u) => spline.point(Math.min(uN, Math.max(u0, u)), out)[0]!;
+  if (closed) return (u) => evaluate(spline, u, 0, out)[0]! + (winding * (u - u0)) / period;
+  return (u) => evaluate(spline, Math.min(uN, Math.max(u0, u)), 0, out)[0]!;
 }

@@ -3,7 +3,7 @@
  * (Wang et al. 2008, Algorithm 1) through an internal grid, with adaptive halving where the tangent turns fast.
  * @module
  */
-import { type Location, locate, type SplineData } from '../spline-data.ts';
+import { type Location, locate, type SplineData } from '../core/spline-data.ts';
 import { dot3, leastAlignedNormal, norm3, normalize3, segmentDirection } from './vector.ts';
 
 /** Internal grid of the transport: every knot interval is crossed in at least this many equal steps of u. */

@@ -3,7 +3,7 @@
  * segment, shared by frames, sweeps and surfaces. Internal to `src/sweep/`.
  * @module
  */
-import type { SplineData } from '../spline-data.ts';
+import type { SplineData } from '../core/spline-data.ts';
 
 /**
  * Rounding noise of a derivative of a segment, relative to Σ|c_j| over its power coefficients (all coordinates):

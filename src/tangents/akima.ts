@@ -16,7 +16,7 @@
  *   (1970), doi 10.1145/321607.321609; C. Moler, "Makima piecewise cubic interpolation", MathWorks blog (2019).
  * @module
  */
-import { oneOf } from '../validate.ts';
+import { oneOf } from '../base/validate.ts';
 import { fillLocalEnds } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 

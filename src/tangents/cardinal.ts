@@ -11,7 +11,7 @@
  * doi 10.1145/800031.808575.
  * @module
  */
-import { numberInRange, readPerPoint } from '../validate.ts';
+import { numberInRange, readPerPoint } from '../base/validate.ts';
 import { type KnotWeights, localTangents } from './catmull-rom.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 

@@ -12,7 +12,7 @@
  * (x_{i+1} − x_{i−1})/2. Source: Catmull & Rom 1974; Barry & Goldman, SIGGRAPH 1988, doi 10.1145/54852.378511.
  * @module
  */
-import { describe } from '../validate.ts';
+import { describe } from '../base/validate.ts';
 import { fillLocalEnds } from './ends.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 

@@ -16,7 +16,7 @@
  *   F. N. Fritsch, R. E. Carlson, SIAM J. Numer. Anal. 17(2):238–246 (1980), doi 10.1137/0717021.
  * @module
  */
-import { oneOf } from '../validate.ts';
+import { oneOf } from '../base/validate.ts';
 import { chords, fillLocalEnds } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 

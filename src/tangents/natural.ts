@@ -16,8 +16,9 @@
  *   ch. IV. Note: python `splines` 0.3.3 `Natural` has a wrong start row on non-uniform grids; SciPy is the truth.
  * @module
  */
+
+import { oneOf } from '../base/validate.ts';
 import { solveCyclicTridiagonal, solveTridiagonal } from '../math/tridiagonal.ts';
-import { oneOf } from '../validate.ts';
 import { chords } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { decodeBase64, encodeBase64 } from '../../src/animation/base64.ts';
-import { decodeUTF8, encodeUTF8 } from '../../src/animation/utf8.ts';
+import { decodeBase64, encodeBase64 } from '../../src/io/base64.ts';
+import { decodeUTF8, encodeUTF8 } from '../../src/io/utf8.ts';
 import { rng, SEED } from '../support/rng.ts';
 
 describe('codecs used by glTF (checked against Node Buffer and TextEncoder/TextDecoder)', () => {

@@ -4,8 +4,8 @@
 // `path` (or the root's name), and HermiteJSONSyntaxError for text that is not JSON. Anything else fails, with the
 // seed and the input.
 import { describe, expect, test } from 'vitest';
+import { documentToJSON, type HermiteDocument, parseDocument, splineFromJSON } from '../../src/hermite-document.ts';
 import { splineToJSON } from '../../src/io/json.ts';
-import { documentToJSON, type HermiteDocument, parseDocument, splineFromJSON } from '../../src/io/json-document.ts';
 import type { SplineInterpolation } from '../../src/io/json-entry.ts';
 import { HermiteJSONRangeError, HermiteJSONSyntaxError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';

@@ -1,20 +1,20 @@
 // JSON input and output: exact round trips of splines and documents, and every validation error with its JSON path.
 import { describe, expect, test } from 'vitest';
 import {
+  createDocument,
+  documentToJSON,
+  type HermiteDocument,
+  parseDocument,
+  splineFromJSON,
+} from '../../src/hermite-document.ts';
+import {
   checkWritable,
   SPLINE_FORMAT,
   type SplineJSON,
   splineOptionsFromJSON,
   splineToJSON,
 } from '../../src/io/json.ts';
-import {
-  createDocument,
-  DOCUMENT_FORMAT,
-  documentToJSON,
-  type HermiteDocument,
-  parseDocument,
-  splineFromJSON,
-} from '../../src/io/json-document.ts';
+import { DOCUMENT_FORMAT } from '../../src/io/json-document.ts';
 import {
   HermiteJSONRangeError,
   HermiteJSONSyntaxError,

@@ -2,9 +2,8 @@
 // finite data, or the documented errors (SyntaxError for malformed data, RangeError for limits and out-of-range
 // values), each starting with "fromSVGPath:" and giving a character offset. Anything else fails with the input.
 import { describe, expect, test } from 'vitest';
-import { fromSVGPath } from '../../src/io/svg-parse.ts';
 import { toSVGPath } from '../../src/io/svg-write.ts';
-import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { dataOf, fromSVGPath, HermiteSpline } from '../../src/spline.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 const ALPHABET = 'MmZzLlHhVvCcSsQqTtAa0123456789.-+eE ,\t\n';

@@ -1,8 +1,8 @@
 import { describe, expect, test } from 'vitest';
 import { arcCubicError, arcPieceCount, endpointToCenter } from '../../src/io/svg-arc.ts';
-import { fromSVGPath, MAX_SVG_COORDINATE, MAX_SVG_PATH_LENGTH, MAX_SVG_SEGMENTS } from '../../src/io/svg-parse.ts';
+import { MAX_SVG_COORDINATE, MAX_SVG_PATH_LENGTH, MAX_SVG_SEGMENTS } from '../../src/io/svg-parse.ts';
 import { toSVGPath } from '../../src/io/svg-write.ts';
-import { dataOf, type HermiteSpline } from '../../src/spline.ts';
+import { dataOf, fromSVGPath, type HermiteSpline } from '../../src/spline.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 const K = (4 / 3) * Math.tan(Math.PI / 8); // the quarter-circle handle, 0.5522847…

@@ -1,8 +1,7 @@
 import { describe, expect, test } from 'vitest';
-import { drawTo, type PathSink } from '../../src/io/path-sink.ts';
-import { fromSVGPath } from '../../src/io/svg-parse.ts';
+import { drawTo, type PathSink } from '../../src/core/path-sink.ts';
 import { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, toSVGPath } from '../../src/io/svg-write.ts';
-import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { dataOf, fromSVGPath, HermiteSpline } from '../../src/spline.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 // Compile-time checks: a canvas context and a Path2D are PathSinks (tsc fails here if the protocol drifts).

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
+import type { SplineData } from '../../src/core/spline-data.ts';
 import { HermiteSpline } from '../../src/index.ts';
 import { arcLengthTable, lengthAt, parameterAtLength, splineLength } from '../../src/measure/arc-length.ts';
 import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { dataOf } from '../../src/spline.ts';
-import type { SplineData } from '../../src/spline-data.ts';
 import { assertClose } from '../support/assert.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 

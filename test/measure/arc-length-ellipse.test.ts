@@ -3,12 +3,12 @@
 // path alone decides: roots of w near but outside the interval, clusters and double roots, w of degree 1 and 0, huge
 // and tiny scales. The same curves embedded in 3-D (z = 0) take the disc path and must meet the same accuracy.
 import { describe, expect, it } from 'vitest';
+import type { SplineData } from '../../src/core/spline-data.ts';
 import { HermiteSpline } from '../../src/index.ts';
 import { lengthAt, parameterAtLength, segmentLength, splineLength } from '../../src/measure/arc-length.ts';
 import { PLANAR_STATE, planarEllipse, planarSpeedRoots } from '../../src/measure/arc-length-ellipse.ts';
 import { NOISE_FLOOR } from '../../src/measure/arc-length-quadrature.ts';
 import { dataOf } from '../../src/spline.ts';
-import type { SplineData } from '../../src/spline-data.ts';
 import { assertClose } from '../support/assert.ts';
 import { refSegment } from '../support/reference-length.ts';
 import { type Rng, rng, withSeed } from '../support/rng.ts';

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_ACCURACY } from '../../src/constants.ts';
+import { DEFAULT_ACCURACY } from '../../src/base/constants.ts';
+import { evaluate, type SplineData, segmentCountOf } from '../../src/core/spline-data.ts';
 import { HermiteSpline } from '../../src/index.ts';
 import {
   arcLengthTable,
@@ -14,7 +15,6 @@ import {
 import { integrateSpeed, MAX_SPLITS } from '../../src/measure/arc-length-quadrature.ts';
 import { speedSplits } from '../../src/measure/arc-length-speed.ts';
 import { dataOf } from '../../src/spline.ts';
-import { evaluate, type SplineData, segmentCountOf } from '../../src/spline-data.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { refCumulative, refSegment } from '../support/reference-length.ts';
 import { fcParams, type Rng, rng, withSeed } from '../support/rng.ts';

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
+import { evaluate, type Location, locate, locateNear, type SplineData, sampleAt } from '../../src/core/spline-data.ts';
 import { HermiteSpline } from '../../src/index.ts';
 import { curvature, curvatures } from '../../src/measure/curvature.ts';
 import { dataOf } from '../../src/spline.ts';
-import { evaluate, type Location, locate, locateNear, type SplineData, sampleAt } from '../../src/spline-data.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** Random points and tangents, some zero tangents (cusps at knots) and repeated points (zero-length segments). */

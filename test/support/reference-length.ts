@@ -5,8 +5,9 @@
  * centred quartic. The grading (46 halvings by default towards each end of each piece) resolves the kinks at cusps
  * and the δ-scale of near-cusps (a root of |P′|² at distance δ from the axis is resolved by cells of width ≈ δ).
  */
+
+import { evaluateSegment, type SplineData, segmentCountOf } from '../../src/core/spline-data.ts';
 import { gaussLegendre } from '../../src/math/gauss-legendre.ts';
-import { evaluateSegment, type SplineData, segmentCountOf } from '../../src/spline-data.ts';
 
 /** |dP/du| of segment s at local t. */
 export function speedU(data: SplineData, s: number, t: number, buf: Float64Array): number {

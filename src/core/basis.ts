@@ -11,8 +11,8 @@
  * @module
  */
 
-import { SINGULAR_PIVOT, solve4 } from './math/matrix4.ts';
-import { arrayLike, describe, finiteNumber, oneOf } from './validate.ts';
+import { arrayLike, describe, finiteNumber, oneOf } from '../base/validate.ts';
+import { SINGULAR_PIVOT, solve4 } from '../math/matrix4.ts';
 
 /** A cubic basis matrix M: 16 numbers, row-major, row 0 multiplies t³. Treat as immutable. */
 export type BasisMatrix = Readonly<Float64Array>;

@@ -13,10 +13,10 @@ import {
   powerCoefficients,
   powerDerivative,
   powerPoint,
-} from '../src/basis.ts';
-import { identity4, invert4, multiply4, solve4 } from '../src/math/matrix4.ts';
-import { assertClose, assertVectorClose } from './support/assert.ts';
-import { fcParams } from './support/rng.ts';
+} from '../../src/core/basis.ts';
+import { identity4, invert4, multiply4, solve4 } from '../../src/math/matrix4.ts';
+import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { fcParams } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
 const STANDARD = [

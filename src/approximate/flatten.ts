@@ -18,9 +18,9 @@
  * @module
  */
 
-import { checkPlanar, checkSink, type PolylineSink } from './io/path-sink.ts';
-import { type SplineData, segmentCountOf } from './spline-data.ts';
-import { describe, finiteNumber } from './validate.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
+import { checkPlanar, checkSink, type PolylineSink } from '../core/path-sink.ts';
+import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 
 /**
  * √(a² + b²): the plain formula, ~3× faster than Math.hypot here, with Math.hypot as the fallback when the squares

@@ -13,8 +13,8 @@
  * @module
  */
 
+import { arrayLike, describe, finiteNumber, numberInRange } from '../base/validate.ts';
 import { blend, checkDimension, checkFlat, checkOrder, checkOut, HERMITE } from './basis.ts';
-import { arrayLike, describe, finiteNumber, numberInRange } from './validate.ts';
 
 /** √3/36: the max of |t(1−t)(1−2t)|/2 on [0, 1], the error factor of the mid-point quadratic (formulas.md F18). */
 const SQRT3_OVER_36 = Math.sqrt(3) / 36;

@@ -1,7 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { HERMITE, powerCoefficients } from '../src/basis.ts';
-import { HermiteSegment } from '../src/hermite-segment.ts';
+import { HERMITE, powerCoefficients } from '../../src/core/basis.ts';
 import {
   bezierToHermite,
   hermitePowerCoefficients,
@@ -16,9 +15,10 @@ import {
   segmentToQuadratics,
   splitSegment,
   subsegment,
-} from '../src/segment.ts';
-import { assertClose, assertVectorClose } from './support/assert.ts';
-import { fcParams } from './support/rng.ts';
+} from '../../src/core/segment.ts';
+import { HermiteSegment } from '../../src/hermite-segment.ts';
+import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { fcParams } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
 const maxAbs = (v: ArrayLike<number>) => Array.from(v).reduce((m, x) => Math.max(m, Math.abs(x)), 0);

@@ -1,8 +1,8 @@
 import { describe, expect, test } from 'vitest';
-import { flatten, MAX_FLATTEN_POINTS } from '../src/flatten.ts';
-import type { PolylineSink } from '../src/io/path-sink.ts';
-import { dataOf, HermiteSpline } from '../src/spline.ts';
-import { rng, SEED, withSeed } from './support/rng.ts';
+import { flatten, MAX_FLATTEN_POINTS } from '../../src/approximate/flatten.ts';
+import type { PolylineSink } from '../../src/core/path-sink.ts';
+import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { rng, SEED, withSeed } from '../support/rng.ts';
 
 /** A sink that records the polyline and the calls. */
 function recorder() {

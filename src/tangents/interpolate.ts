@@ -3,9 +3,10 @@
  * dispatch to a tangent rule.
  * @module
  */
-import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
-import type { ResolvedEnds, Tangents } from './tangents/types.ts';
-import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from './validate.ts';
+
+import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from '../base/validate.ts';
+import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './index.ts';
+import type { ResolvedEnds, Tangents } from './types.ts';
 
 /** An end condition: natural (second derivative zero), closed, not-a-knot (natural method), or clamped tangents. */
 export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [ArrayLike<number>, ArrayLike<number>];

@@ -8,7 +8,7 @@
  * @module
  */
 
-import { type SplineData, segmentCountOf } from '../spline-data.ts';
+import { type SplineData, segmentCountOf } from './spline-data.ts';
 
 /**
  * A drawing target with Canvas 2D method names. Coordinates are in the spline's own length units; the sink applies

@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { HermiteSpline, TANGENT_METHODS } from '../src/index.ts';
-import { assertVectorClose } from './support/assert.ts';
-import { fcParams } from './support/rng.ts';
+import { HermiteSpline, TANGENT_METHODS } from '../../src/index.ts';
+import { assertVectorClose } from '../support/assert.ts';
+import { fcParams } from '../support/rng.ts';
 
 // Random splines for the edit properties: 3–8 points in 1–3 dimensions, any rule, open or closed, broken or not.
 const splines = fc

@@ -1,0 +1,90 @@
+/**
+ * The options of the `HermiteSpline` constructor — points with explicit tangents dP/du — validated into
+ * {@link SplineData}: the one place where user-given points, tangents and knots are checked, for the facade and for
+ * the readers (JSON documents) that build splines below it.
+ * @module
+ */
+import { arrayLike, describe, knownKeys, readKnots, readPoints } from '../base/validate.ts';
+import { createSplineData, type SplineData } from './spline-data.ts';
+
+/** Options of the `HermiteSpline` constructor: points with explicit tangents dP/du. */
+export interface HermiteSplineOptions {
+  /** The points, all of one dimension ≥ 1; at least 2. */
+  readonly points: ArrayLike<ArrayLike<number>>;
+  /** One tangent per point; every join is then C1. Give this, or both `inTangents` and `outTangents`. */
+  readonly tangents?: ArrayLike<ArrayLike<number>>;
+  /** Incoming tangents, one per point (the end of segment i−1). */
+  readonly inTangents?: ArrayLike<ArrayLike<number>>;
+  /** Outgoing tangents, one per point (the start of segment i). */
+  readonly outTangents?: ArrayLike<ArrayLike<number>>;
+  /** Strictly increasing knots: one per point, one more when closed. Default 0, 1, 2, …. */
+  readonly knots?: ArrayLike<number>;
+  /** Whether a last segment joins the last point back to the first. Default false. */
+  readonly closed?: boolean;
+}
+
+const CONSTRUCTOR_OPTIONS = ['points', 'tangents', 'inTangents', 'outTangents', 'knots', 'closed'];
+
+/**
+ * Rejects data whose power coefficients overflow (finite input can still do so, e.g. tangents of 1e308 over a knot
+ * interval of 10), so that no evaluation can return NaN or Infinity silently.
+ */
+export function checkFinite(data: SplineData): SplineData {
+  const c = data.coefficients;
+  for (let j = 0; j < c.length; j++) {
+    if (!Number.isFinite(c[j]!)) {
+      const segment = Math.floor(j / (4 * data.dimension));
+      throw new RangeError(
+        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${c[j]})`,
+      );
+    }
+  }
+  return data;
+}
+
+/**
+ * Validates constructor options into spline data: every point and tangent finite, one dimension, at least 2
+ * points, strictly increasing knots (default 0, 1, 2, …; one more when closed), the coefficients finite.
+ * @throws TypeError / RangeError naming the argument, the index and the value (DESIGN.md §5).
+ * @example
+ * ```ts
+ * splineDataFromOptions({ points: [[0, 0], [2, 0]], tangents: [[2, 0], [2, 0]] }).coefficients; // 2-D, 1 segment
+ * ```
+ */
+export function splineDataFromOptions(options: HermiteSplineOptions): SplineData {
+  if (options === null || typeof options !== 'object') {
+    throw new TypeError(`options must be an object, got ${describe(options)}`);
+  }
+  knownKeys(options, 'options', CONSTRUCTOR_OPTIONS);
+  if (options.closed !== undefined && typeof options.closed !== 'boolean') {
+    throw new TypeError(`options.closed must be a boolean, got ${describe(options.closed)}`);
+  }
+  const closed = options.closed === true;
+  const { data: points, count, dimension } = readPoints(options.points, 'points', 2);
+  const tangents = (value: unknown, name: string): Float64Array => {
+    const list = arrayLike(value, name);
+    if (list.length !== count)
+      throw new RangeError(`${name} must hold ${count} tangents, one per point, got ${list.length}`);
+    return readPoints(list, name, count, `${count} points`, dimension).data;
+  };
+  const split = options.inTangents !== undefined || options.outTangents !== undefined;
+  if (options.tangents !== undefined && split) {
+    throw new TypeError('give either tangents, or inTangents and outTangents, not both');
+  }
+  let inTangents: Float64Array;
+  let outTangents: Float64Array;
+  if (options.tangents !== undefined) {
+    inTangents = outTangents = tangents(options.tangents, 'tangents');
+  } else if (options.inTangents !== undefined && options.outTangents !== undefined) {
+    inTangents = tangents(options.inTangents, 'inTangents');
+    outTangents = tangents(options.outTangents, 'outTangents');
+  } else {
+    throw new TypeError('tangents are required: give tangents, or both inTangents and outTangents');
+  }
+  const knotCount = closed ? count + 1 : count;
+  const knots =
+    options.knots === undefined
+      ? Float64Array.from({ length: knotCount }, (_, i) => i)
+      : readKnots(options.knots, 'knots', knotCount);
+  return checkFinite(createSplineData(dimension, closed, knots, points, inTangents, outTangents));
+}
