@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Enforces the layering of DESIGN.md §2 (docs/architecture.md): folders are layers with ranks, a file imports only
+// Enforces the layering of docs/design.md §2: folders are layers with ranks, a file imports only
 // from its own folder and from folders of lower rank, and there is no import cycle — between files, and between
 // folders (two folders of one rank may not import each other). Type-only imports count: they are dependencies too.
 // The library imports nothing outside src/; the editor imports the library only as 'hermite', and its own folders

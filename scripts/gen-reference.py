@@ -11,11 +11,11 @@ knots the reference used, the evaluation parameters `us` (all knots, a few value
 left of an interior knot, and seeded interior values; never outside the domain) and, per u, the point and the
 derivatives of orders 1..3 with respect to u. Floats are written with Python's `repr`, which round-trips.
 
-Both references evaluate with the same segment choice as DESIGN.md §4: at an interior knot u_i the segment that
+Both references evaluate with the same segment choice as docs/design.md §4: at an interior knot u_i the segment that
 starts there (SciPy `PPoly` searches with side='right'; `splines._check_param` uses `bisect_right`), at the last
 knot the end of the last segment.
 
-Mappings (formulas.md F5, F8, F9, F11, F13, F14):
+Mappings (docs/formulas.md F5, F8, F9, F11, F13, F14):
 - catmull-rom      -> splines.CatmullRom(vertices, grid | alpha, endconditions). splines computes alpha knots as
                       0, then u_{i+1} = u_i + |P_{i+1} - P_i|^alpha (closed: including the closing chord).
 - kochanek-bartels -> splines.KochanekBartels(..., tcb). splines takes TCB triples for the n-2 interior vertices
@@ -29,7 +29,7 @@ Mappings (formulas.md F5, F8, F9, F11, F13, F14):
 - natural          -> scipy.interpolate.CubicSpline(knots, points, bc_type): 'natural', ((1, a), (1, b)) for
                       clamped, 'not-a-knot', and 'periodic' (points with the first appended at u_n) for closed.
                       Uniform-grid cases are also taken from splines.Natural (its non-uniform start row is wrong
-                      in 0.3.3, formulas.md F11, so it is not used on non-uniform grids).
+                      in 0.3.3, docs/formulas.md F11, so it is not used on non-uniform grids).
 - monotone         -> scipy.interpolate.PchipInterpolator(knots, points) (componentwise, SciPy's end rule).
 - akima / makima   -> scipy.interpolate.Akima1DInterpolator(knots, points, method=...).
 """
@@ -220,7 +220,7 @@ def natural_scipy(name, points, knots, *, ends=None):
     else:
         bc = ((1, np.asarray(ends[0], dtype=float)), (1, np.asarray(ends[1], dtype=float)))
     # extrapolate=False: with 'periodic' SciPy defaults to periodic extrapolation, which maps u_n back to u_0 and so
-    # evaluates the START of segment 0 there (only d3 differs: the spline is C2). DESIGN.md §4 wants the end of the
+    # evaluates the START of segment 0 there (only d3 differs: the spline is C2). docs/design.md §4 wants the end of the
     # last segment at u_n, which is what PPoly does without wrapping; all our us are inside [u_0, u_n].
     cs = CubicSpline(np.asarray(knots, dtype=float), y, bc_type=bc, extrapolate=False)
     add(name, 'natural', options, points, knots, scipy_eval(cs), 'scipy')
@@ -253,7 +253,7 @@ P3 = [[0.0, 0.0, 0.0], [1.0, 0.5, 2.0], [2.0, 2.0, 1.5], [0.5, 3.0, -1.0], [-1.0
 # A closed 2D loop (the first point is not repeated).
 LOOP2 = [[1.0, 0.0], [0.3, 0.9], [-0.8, 0.6], [-1.1, -0.4], [0.0, -1.2], [0.9, -0.7]]
 LOOP3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.5], [-1.0, 0.2, 1.0], [-0.3, -1.0, 0.0], [0.6, -0.6, -0.8]]
-K7 = [0.0, 1.0, 3.0, 3.5, 6.0, 6.25, 8.0]  # non-uniform, 7 knots (formulas.md F11's grid, extended)
+K7 = [0.0, 1.0, 3.0, 3.5, 6.0, 6.25, 8.0]  # non-uniform, 7 knots (docs/formulas.md F11's grid, extended)
 K6 = [-1.0, 0.5, 1.0, 2.75, 3.0, 5.0]
 KLOOP6 = [0.0, 0.7, 1.2, 2.5, 3.1, 4.0, 5.5]  # closed: n + 1 = 7 knots
 KLOOP5 = [10.0, 11.5, 12.0, 13.75, 14.0, 16.0]

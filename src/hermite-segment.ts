@@ -72,7 +72,7 @@ export class HermiteSegment {
     return new HermiteSegment({ p0: part(0), p1: part(1), r0: part(2), r1: part(3), weight });
   }
 
-  /** From cubic Bézier points (formulas.md F2, exact): R0 = 3(B1 − B0), R1 = 3(B3 − B2). @example HermiteSegment.fromBezier([0], [1], [0], [1]) */
+  /** From cubic Bézier points (docs/formulas.md F2, exact): R0 = 3(B1 − B0), R1 = 3(B3 − B2). @example HermiteSegment.fromBezier([0], [1], [0], [1]) */
   static fromBezier(
     b0: ArrayLike<number>,
     b1: ArrayLike<number>,

@@ -92,7 +92,7 @@ export class HermiteSpline {
 
   /**
    * Builds a spline from points and explicit tangents dP/du.
-   * @throws TypeError / RangeError naming the argument, the index and the value (DESIGN.md §5): a non-finite
+   * @throws TypeError / RangeError naming the argument, the index and the value (docs/design.md §5): a non-finite
    *   coordinate, mixed dimensions, fewer than 2 points, knots not strictly increasing, wrong counts.
    * @example
    * ```ts
@@ -122,7 +122,7 @@ export class HermiteSpline {
   }
 
   /**
-   * Interpolates the points with tangents chosen by a rule (DESIGN.md §4, formulas.md F5–F14): `'catmull-rom'`
+   * Interpolates the points with tangents chosen by a rule (docs/design.md §4, docs/formulas.md F5–F14): `'catmull-rom'`
    * (default), `'cardinal'`, `'kochanek-bartels'`, `'natural'`, `'monotone'`, `'akima'`, `'makima'` or
    * `'finite-difference'`. The spline passes through every point. Rules other than natural are local: moving one
    * point changes at most the neighbouring segments.
@@ -246,7 +246,7 @@ export class HermiteSpline {
 
   /**
    * Segment i as exact cubic Bézier control points [B0, B1, B2, B3], flat `4·dimension`:
-   * B1 = P0 + R0/3, B2 = P1 − R1/3 with R0 = h·out_i, R1 = h·in_{i+1} (formulas.md F2).
+   * B1 = P0 + R0/3, B2 = P1 − R1/3 with R0 = h·out_i, R1 = h·in_{i+1} (docs/formulas.md F2).
    */
   segmentBezier(i: number, out?: Float64Array): Float64Array {
     const data = this.#data;
@@ -489,7 +489,7 @@ export class HermiteSpline {
 
   /**
    * Draws the exact curve into a Canvas-2D-style sink (2D splines): `moveTo`, one `bezierCurveTo` per segment with
-   * B1 = P0 + h·out/3, B2 = P1 − h·in/3 (formulas.md F2), and `closePath` when closed. A `CanvasRenderingContext2D`
+   * B1 = P0 + h·out/3, B2 = P1 − h·in/3 (docs/formulas.md F2), and `closePath` when closed. A `CanvasRenderingContext2D`
    * is a sink. @throws RangeError if the dimension is not 2.
    */
   drawTo(sink: PathSink): void {
@@ -569,7 +569,7 @@ export function dataOf(spline: HermiteSpline): SplineData {
  * Parses SVG path data into cubic Hermite splines, one per subpath that draws something.
  *
  * Conversion, with the current point P0 and knots 0, 1, 2, … (h = 1, so tangents dP/du are per unit of t):
- * - C/S (S reflects the previous C/S control, else uses P0): exact, R0 = 3(B1 − B0), R1 = 3(B3 − B2) (formulas.md F2);
+ * - C/S (S reflects the previous C/S control, else uses P0): exact, R0 = 3(B1 − B0), R1 = 3(B3 − B2) (docs/formulas.md F2);
  * - Q/T (T reflects the previous Q/T control, else uses P0): exact degree elevation, R0 = 2(Q1 − Q0),
  *   R1 = 2(Q2 − Q1);
  * - L/H/V and a closing Z line: exact, a straight segment with R0 = R1 = P1 − P0 (uniform speed);

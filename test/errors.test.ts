@@ -1,4 +1,4 @@
-// DESIGN.md §5: every bad input gets a TypeError or RangeError naming the argument, the index and the value.
+// docs/design.md §5: every bad input gets a TypeError or RangeError naming the argument, the index and the value.
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../src/index.ts';
 

@@ -1,7 +1,7 @@
 /**
  * CSS `cubic-bezier(x1, y1, x2, y2)` (CSS Easing Functions Level 1 §2.2) and keyframe tracks, both ways: a cubic-bezier
  * easing is a Bézier in (progress, output) from (0, 0) to (1, 1), which is exactly a two-key weighted track
- * (formulas.md F16) — or a Hermite one when the time handles are at ⅓ and ⅔ (F2).
+ * (docs/formulas.md F16) — or a Hermite one when the time handles are at ⅓ and ⅔ (F2).
  * @module
  */
 import { finiteNumber, numberInRange } from '../base/validate.ts';

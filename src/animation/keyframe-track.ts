@@ -45,7 +45,7 @@ function checkTime(time: unknown, name = 'time'): number {
  *
  * - Values are vectors of any dimension (numbers for 1-D), or unit quaternions (x, y, z, w) when
  *   `kind: 'rotation'`. Times are seconds, strictly increasing.
- * - Segment k (from key k to key k + 1) uses key k's interpolation: `'hermite'` (formulas.md F1; weighted Bézier F16
+ * - Segment k (from key k to key k + 1) uses key k's interpolation: `'hermite'` (docs/formulas.md F1; weighted Bézier F16
  *   if either key is `'weighted'`), `'linear'` (slerp for rotations) or `'step'`.
  * - Tangent modes per key (`tangent-modes.ts`): auto (Catmull–Rom F5), auto-clamped (no overshoot), smooth (C2,
  *   F11), linear, flat, free, broken, weighted. Default: `'auto-clamped'` (`'auto'` for rotations), or `'free'`/
@@ -82,7 +82,7 @@ export class KeyframeTrack {
 
   /**
    * Builds a track from keys.
-   * @throws TypeError / RangeError naming the option, the key index and the value (DESIGN.md §5): non-finite numbers,
+   * @throws TypeError / RangeError naming the option, the key index and the value (docs/design.md §5): non-finite numbers,
    *   mixed dimensions, times not strictly increasing, wrong counts, unknown modes, a `'free'` key with unequal or
    *   missing tangents, a `'broken'` key without both, weights outside [0, 1], rotation keys that are not non-zero
    *   quaternions, tangent modes a rotation track does not have (`'auto-clamped'`, `'smooth'`, `'weighted'`).

@@ -2,11 +2,11 @@
  * Unit quaternions for rotation tracks, stored x, y, z, w as in glTF, and the rotation tangent rule.
  *
  * A rotation track's `'hermite'` segments are evaluated exactly as glTF 2.0 defines CUBICSPLINE rotations: the cubic
- * Hermite of the four components (formulas.md F1/F15), then normalized, q(t) = h(t)/|h(t)|. So a track exported to
+ * Hermite of the four components (docs/formulas.md F1/F15), then normalized, q(t) = h(t)/|h(t)|. So a track exported to
  * glTF plays back identically in any conforming viewer. `'linear'` segments are glTF's slerp (Appendix C:
  * shortest path), `'step'` holds the key. What makes the curve spherical is the tangent rule:
  *
- * - `'auto'`: the quaternion Catmull–Rom of formulas.md F20 (the `splines` package's quaternion Kochanek–Bartels with
+ * - `'auto'`: the quaternion Catmull–Rom of docs/formulas.md F20 (the `splines` package's quaternion Kochanek–Bartels with
  *   T = C = B = 0). With ρ_i = log(q_{i+1}·q_i⁻¹)/h_i (half the angular velocity of the slerp from key i to key i + 1,
  *   a pure quaternion, per second), ω_i = (h_i·ρ_{i−1} + h_{i−1}·ρ_i)/(h_{i−1} + h_i), and the tangent is the 4-vector
  *   dq/dt = ω_i·q_i, which lies in the tangent space of the unit sphere at q_i. Because that tangent is orthogonal to

@@ -2,11 +2,11 @@
  * Tangent modes of vector keyframe tracks: from keys (t_i, x_i) and each key's mode to in/out tangents
  * d(value)/d(time). Notation: h_i = t_{i+1} − t_i, chord slope δ_i = (x_{i+1} − x_i)/h_i, per coordinate.
  *
- * - `'auto'`: non-uniform Catmull–Rom, m_i = (h_i·δ_{i−1} + h_{i−1}·δ_i)/(h_{i−1} + h_i) (formulas.md F5), computed by
+ * - `'auto'`: non-uniform Catmull–Rom, m_i = (h_i·δ_{i−1} + h_{i−1}·δ_i)/(h_{i−1} + h_i) (docs/formulas.md F5), computed by
  *   `catmullRomTangents`.
  * - `'auto-clamped'`: the Catmull–Rom tangent, set to 0 where δ_{i−1}·δ_i ≤ 0 (a local extremum or a plateau) and
  *   otherwise limited to |m_i| ≤ 3·min(|δ_{i−1}|, |δ_i|). Both end tangents of a segment then lie in the box
- *   0 ≤ m/δ ≤ 3, which is inside the Fritsch–Carlson monotonicity region (formulas.md F13), so every cubic segment
+ *   0 ≤ m/δ ≤ 3, which is inside the Fritsch–Carlson monotonicity region (docs/formulas.md F13), so every cubic segment
  *   between two such keys (or `'flat'`/`'linear'` keys, whose tangents 0 and δ are in the box too) is monotone and
  *   stays between its two key values. This is Blender's AUTO_CLAMPED rule (handles never pass a neighbour's value,
  *   F17; Unity ClampedAuto is the same idea).

@@ -1,7 +1,7 @@
 /**
  * The flat data of a keyframe track and the pure functions that evaluate it. `KeyframeTrack` is a facade over these.
  *
- * Segment k spans [t_k, t_{k+1}], h = t_{k+1} − t_k, τ = t − t_k. Cubic Hermite segments (formulas.md F1, F4) are
+ * Segment k spans [t_k, t_{k+1}], h = t_{k+1} − t_k, τ = t − t_k. Cubic Hermite segments (docs/formulas.md F1, F4) are
  * stored as power coefficients in τ, per coordinate: c0 = x_k, c1 = m⁺_k, c2 = (3δ − 2m⁺_k − m⁻_{k+1})/h,
  * c3 = (m⁺_k + m⁻_{k+1} − 2δ)/h², δ = (x_{k+1} − x_k)/h; linear segments have c1 = δ, step segments c0 only. Weighted
  * segments (either key `'weighted'`) are evaluated by `weighted.ts`; `'linear'` rotation segments by slerp.

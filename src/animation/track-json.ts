@@ -23,7 +23,7 @@ export const TRACK_JSON_VERSION = 1;
 
 /**
  * The most keys `KeyframeTrack.fromJSON` accepts (2²² ≈ 4.2 million, about 100 MB of numbers for a 3-D track):
- * a size limit on untrusted input (DESIGN.md §5). The constructor itself has no limit.
+ * a size limit on untrusted input (docs/design.md §5). The constructor itself has no limit.
  */
 export const MAX_TRACK_KEYS = 1 << 22;
 

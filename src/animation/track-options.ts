@@ -6,7 +6,7 @@
  * second, a per-key interpolation (the one that starts at the key: key k's interpolation shapes segment k from
  * key k to key k + 1, as in glTF and Blender), a per-key tangent mode, per-key Bézier weights for `'weighted'` keys,
  * and a wrap mode on each side. Everything is checked here; errors name the option, the key index and the value
- * (DESIGN.md §5).
+ * (docs/design.md §5).
  * @module
  */
 import {
@@ -96,7 +96,7 @@ export interface KeyframeTrackOptions {
 
 /**
  * The default Bézier weight of a key handle: ⅓ of the interval, which makes a weighted segment exactly the cubic
- * Hermite segment (formulas.md F16; Unity's documented default).
+ * Hermite segment (docs/formulas.md F16; Unity's documented default).
  */
 export const DEFAULT_WEIGHT = 1 / 3;
 

@@ -1,5 +1,5 @@
 /**
- * Unity-style weighted segments (formulas.md F16): a cubic Bézier in (time, value) whose time handles are weighted.
+ * Unity-style weighted segments (docs/formulas.md F16): a cubic Bézier in (time, value) whose time handles are weighted.
  *
  * For segment k with h = t_{k+1} − t_k, outgoing slope s⁺ and weight w⁺ at key k, incoming slope s⁻ and weight w⁻
  * at key k + 1, the normalized time is X(u) = Bézier(0, w⁺, 1 − w⁻, 1) and each value coordinate is

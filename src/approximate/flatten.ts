@@ -1,5 +1,5 @@
 /**
- * Flattening: a polyline within a proven Hausdorff distance of a planar spline (STYLE.md item 20).
+ * Flattening: a polyline within a proven Hausdorff distance of a planar spline (docs/design.md §7.5).
  *
  * Two error bounds, both from the Green's function of f″ on [t0, t1]: if f(t0) = f(t1) = 0 then
  * |f(t)| ≤ (t − t0)(t1 − t)/2 · max|f″| ≤ Δt²/8 · max|f″| (vector-valued f too, by the triangle inequality).

@@ -1,5 +1,5 @@
 /**
- * The library's named default knobs (DESIGN.md §3): `accuracy` bounds the error of a measurement, `tolerance` bounds
+ * The library's named default knobs (docs/design.md §3): `accuracy` bounds the error of a measurement, `tolerance` bounds
  * the distance of an approximation. Both are absolute, in the units of the coordinates ("length units").
  * @module
  */

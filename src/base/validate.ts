@@ -3,7 +3,7 @@
  *
  * Every check throws a `TypeError` (wrong kind of value) or a `RangeError` (right kind, bad value) whose message
  * names the argument, the index and the offending value, e.g. `points[3][1] must be a finite number, got NaN`.
- * DESIGN.md §5 lists the cases.
+ * docs/design.md §5 lists the cases.
  * @module
  */
 

@@ -63,7 +63,7 @@ const ratio = (e: ExactBasis): Float64Array => Float64Array.from(e.num, (v) => v
 /**
  * The Hermite basis matrix, g = [P0 P1 R0 R1] (end points, then end derivatives dx/dt):
  * M = [[2,−2,1,1],[−3,3,−2,−1],[0,0,1,0],[1,0,0,0]] = A⁻¹ with A the constraint matrix x(0), x(1), x′(0), x′(1).
- * @see Armstrong, TechNote "Hermite Curves", eq [5]; formulas.md F1. Exact (integer entries). Do not mutate.
+ * @see Armstrong, TechNote "Hermite Curves", eq [5]; docs/formulas.md F1. Exact (integer entries). Do not mutate.
  * @example blend(HERMITE, 0.5); // [0.5, 0.5, 0.125, −0.125]
  */
 export const HERMITE: BasisMatrix = ratio(EXACT[0]!);
@@ -71,7 +71,7 @@ export const HERMITE: BasisMatrix = ratio(EXACT[0]!);
 /**
  * The cubic Bézier (Bernstein) basis matrix, g = [B0 B1 B2 B3]:
  * M = [[−1,3,−3,1],[3,−6,3,0],[−3,3,0,0],[1,0,0,0]], so [t³ t² t 1]·M = [(1−t)³, 3t(1−t)², 3t²(1−t), t³].
- * @see formulas.md F2 (the Bernstein form of a cubic). Exact. Do not mutate.
+ * @see docs/formulas.md F2 (the Bernstein form of a cubic). Exact. Do not mutate.
  * @example blend(BEZIER, 0.5); // [0.125, 0.375, 0.375, 0.125]
  */
 export const BEZIER: BasisMatrix = ratio(EXACT[1]!);
@@ -79,7 +79,7 @@ export const BEZIER: BasisMatrix = ratio(EXACT[1]!);
 /**
  * The uniform Catmull–Rom basis matrix, g = [P−1 P0 P1 P2], the curve runs from P0 to P1 with x′(0) = (P1 − P−1)/2,
  * x′(1) = (P2 − P0)/2: M = ½[[−1,3,−3,1],[2,−5,4,−1],[−1,0,1,0],[0,2,0,0]] = {@link cardinal}(0).
- * @see formulas.md F5 (uniform case). Exact (dyadic entries). Do not mutate.
+ * @see docs/formulas.md F5 (uniform case). Exact (dyadic entries). Do not mutate.
  * @example blend(CATMULL_ROM, 0); // [0, 1, 0, 0]
  */
 export const CATMULL_ROM: BasisMatrix = ratio(EXACT[2]!);
@@ -98,7 +98,7 @@ export const B_SPLINE: BasisMatrix = ratio(EXACT[3]!);
  * M = HERMITE·K = [[−s,2−s,s−2,s],[2s,s−3,3−2s,−s],[−s,0,s,0],[0,1,0,0]].
  * τ = 0 is Catmull–Rom (bit-for-bit {@link CATMULL_ROM}), τ = 1 gives zero tangents (M is then singular: no basis can
  * be converted *to* it). Any finite τ is accepted; τ > 1 reverses the tangents.
- * @see formulas.md (tension convention, as d3-shape and Kochanek–Bartels); DESIGN.md §3.
+ * @see docs/formulas.md F8 (the tension convention, as d3-shape and Kochanek–Bartels); docs/design.md §3.
  * @param tension τ, dimensionless.
  * @throws TypeError / RangeError naming `tension` when it is not a finite number.
  * @example cardinal(0.5); // tangents ¼(P1 − P−1)

@@ -1,6 +1,6 @@
 /**
  * Continuity at a join: classifying it (G0, G1, C1, C2) and enforcing it. Terms as in the TechNote and
- * DESIGN.md §3: G0 positions meet; G1 tangent directions agree; C1 tangents are equal; C2 second derivatives too.
+ * docs/design.md §3: G0 positions meet; G1 tangent directions agree; C1 tangents are equal; C2 second derivatives too.
  * @module
  */
 import { evaluateSegment, type SplineData } from './spline-data.ts';
@@ -81,7 +81,7 @@ export function classifyJoin(data: SplineData, i: number, tolerance = DEFAULT_CO
  * - `'C1'`: in ← out (the out-tangent, which starts segment i, is the one kept);
  * - `'C2'`: one tangent m = in = out is re-solved from the neighbours so that the second derivatives match:
  *   2(h_{i−1} + h_i)·m = 3(h_i·δ_{i−1} + h_{i−1}·δ_i) − h_i·out_{i−1} − h_{i−1}·in_{i+1}, with δ the chord velocities
- *   (the row of the natural-spline system, formulas.md F11). Only knot i changes.
+ *   (the row of the natural-spline system, docs/formulas.md F11). Only knot i changes.
  */
 export function enforceJoin(
   data: SplineData,

@@ -1,10 +1,10 @@
 /**
- * The path-sink protocol: a streaming drawing target with the Canvas 2D method names (STYLE.md item 10, after
+ * The path-sink protocol: a streaming drawing target with the Canvas 2D method names (docs/design.md §7.1, after
  * d3-path's *context*). A `CanvasRenderingContext2D`, a `Path2D` and `SVGPathBuilder` (svg-write.ts) are all sinks, so the same
  * code draws to a canvas, builds SVG path data, or records calls in a test.
  *
  * Cubic Bézier is the interchange format: a Hermite segment is exactly the Bézier
- * B0 = P0, B1 = P0 + h·out/3, B2 = P1 − h·in/3, B3 = P1 (formulas.md F2), so {@link drawTo} is lossless.
+ * B0 = P0, B1 = P0 + h·out/3, B2 = P1 − h·in/3, B3 = P1 (docs/formulas.md F2), so {@link drawTo} is lossless.
  * @module
  */
 
@@ -73,7 +73,7 @@ const DRAW_METHODS = ['moveTo', 'bezierCurveTo', 'closePath'] as const;
 
 /**
  * Draws a planar spline exactly: one `moveTo(p0)`, then one `bezierCurveTo` per segment i with the controls
- * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (formulas.md F2; h_i = u_{i+1} − u_i),
+ * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (docs/formulas.md F2; h_i = u_{i+1} − u_i),
  * then `closePath()` when the spline is closed (after the last segment, which already ends at p0).
  *
  * Exact: the Bézier is the segment itself, up to one rounding of each control coordinate. Cost O(segments), no

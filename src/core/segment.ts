@@ -3,7 +3,7 @@
  * reversal, exact conversion to and from cubic Bézier, and approximation by quadratic Béziers.
  *
  * Geometry is flat, g = [P0, P1, R0, R1] as 4·dim numbers (control i, coordinate k at `g[i·dim + k]`), dim ≥ 1;
- * R0 and R1 are dP/dt at t = 0 and t = 1, per unit of t (DESIGN.md §3: on a spline R0 = h·out_i, R1 = h·in_{i+1}).
+ * R0 and R1 are dP/dt at t = 0 and t = 1, per unit of t (docs/design.md §3: on a spline R0 = h·out_i, R1 = h·in_{i+1}).
  * Every function takes the TechNote's tangent `weight` w (default 1): P(t) = b1·P0 + b2·P1 + w·(b3·R0 + b4·R1), which
  * is the same curve as the geometry [P0, P1, w·R0, w·R1]. Functions that return geometry bake w into the tangents.
  * Split, subsegment, reverse and the Bézier conversions accept `out` = `g` (each coordinate is read before it is
@@ -16,7 +16,7 @@
 import { arrayLike, describe, finiteNumber, numberInRange } from '../base/validate.ts';
 import { blend, checkDimension, checkFlat, checkOrder, checkOut, HERMITE } from './basis.ts';
 
-/** √3/36: the max of |t(1−t)(1−2t)|/2 on [0, 1], the error factor of the mid-point quadratic (formulas.md F18). */
+/** √3/36: the max of |t(1−t)(1−2t)|/2 on [0, 1], the error factor of the mid-point quadratic (docs/formulas.md F18). */
 const SQRT3_OVER_36 = Math.sqrt(3) / 36;
 
 /**
@@ -143,7 +143,7 @@ export function segmentPointMatrix(g: Geometry, dim: number, t: number, out?: Fl
  * @param t finite (extrapolates outside [0, 1]). @param weight w, finite. O(dim), no allocation with `out`.
  * Accuracy: |error| ≲ 6ε·max(|P0|, |P1|, |wR0|, |wR1|) per coordinate for t ∈ [0, 1] (the half-interval terms sum
  * to ≤ 4.5·max|g|).
- * @see Armstrong, TechNote "Hermite Curves", eq [5]; formulas.md F1.
+ * @see Armstrong, TechNote "Hermite Curves", eq [5]; docs/formulas.md F1.
  * @example segmentPoint([0, 0, 1, 1, 1, 0, 1, 2], 2, 0.5); // [0.5, 0.25], the parabola (t, t²)
  */
 export function segmentPoint(g: Geometry, dim: number, t: number, out?: Float64Array, weight = 1): Float64Array {
@@ -169,7 +169,7 @@ export function segmentPoint(g: Geometry, dim: number, t: number, out?: Float64A
  * The order-th derivative dⁿP/dtⁿ (order 0..3; 0 is the point), per unit of t, by Horner's rule as in
  * {@link segmentPoint}: P′ = wR0 + t(2b + 3at), P″ = 2b + 6at, P‴ = 6a with a = 2P0 − 2P1 + wR0 + wR1,
  * b = −3P0 + 3P1 − 2wR0 − wR1. Exact end values P′(0) = wR0, P′(1) = wR1.
- * For a spline segment of knot length h, divide by hⁿ to get dⁿP/duⁿ (formulas.md F1).
+ * For a spline segment of knot length h, divide by hⁿ to get dⁿP/duⁿ (docs/formulas.md F1).
  * @throws RangeError naming `order` outside 0..3, `t`, `weight`, `g` or `dim`.
  * @example segmentDerivative([0, 1, 0, 3], 1, 0.5, 2); // [3], x″ of t³ is 6t
  */
@@ -213,7 +213,7 @@ export function hermitePowerCoefficients(g: Geometry, dim: number, weight = 1, o
  * left = [P0, P(t), t·wR0, t·P′(t)], right = [P(t), P1, (1−t)·P′(t), (1−t)·wR1]. Same as kurbo's subsegment (F3).
  * @param t in [0, 1]; t = 0 or 1 gives a degenerate point piece (zero tangents) on that side.
  * Accuracy: the pieces reproduce the original to ~1e-15·max|g| pointwise. Returns [left, right].
- * @see formulas.md F3.
+ * @see docs/formulas.md F3.
  * @example splitSegment([0, 1, 0, 3], 1, 0.5); // [[0, 0.125, 0, 0.375], [0.125, 1, 0.375, 1.5]]
  */
 export function splitSegment(
@@ -242,7 +242,7 @@ export function splitSegment(
  * The piece over [t0, t1] reparameterised to [0, 1]: [P(t0), P(t1), h·P′(t0), h·P′(t1)] with h = t1 − t0.
  * @param t0 @param t1 any finite values: t1 < t0 gives the reversed piece, t0 = t1 a point (zero tangents), values
  * outside [0, 1] an extrapolation. Accuracy: pointwise ~1e-15·max|g|.
- * @see formulas.md F3 (kurbo `subsegment`).
+ * @see docs/formulas.md F3 (kurbo `subsegment`).
  * @example subsegment([0, 1, 0, 3], 1, 0, 0.5); // [0, 0.125, 0, 0.375]
  */
 export function subsegment(
@@ -279,7 +279,7 @@ export function reverseSegment(g: Geometry, dim: number, out?: Float64Array, wei
 /**
  * Exact cubic Bézier control points of the segment: B0 = P0, B1 = P0 + wR0/3, B2 = P1 − wR1/3, B3 = P1.
  * Accuracy: 2 roundings per coordinate. Output is flat [B0, B1, B2, B3], 4·dim numbers.
- * @see formulas.md F2.
+ * @see docs/formulas.md F2.
  * @example hermiteToBezier([0, 1, 3, 3], 1); // [0, 1, 0, 1]
  */
 export function hermiteToBezier(g: Geometry, dim: number, out?: Float64Array, weight = 1): Float64Array {
@@ -292,7 +292,7 @@ export function hermiteToBezier(g: Geometry, dim: number, out?: Float64Array, we
 /**
  * Hermite geometry of a cubic Bézier [B0, B1, B2, B3]: P0 = B0, P1 = B3, R0 = 3(B1 − B0), R1 = 3(B3 − B2).
  * Accuracy: 2 roundings; the round trip with {@link hermiteToBezier} is exact to ~4ε·max|g|.
- * @see formulas.md F2.
+ * @see docs/formulas.md F2.
  * @example bezierToHermite([0, 1, 0, 1], 1); // [0, 1, 3, 3]
  */
 export function bezierToHermite(b: Geometry, dim: number, out?: Float64Array): Float64Array {
@@ -316,7 +316,7 @@ export interface QuadraticApproximation {
 /**
  * How many quadratic pieces {@link segmentToQuadratics} uses, and its error bound, without building them:
  * n = max(1, ⌈(|d3|²/(432·tolerance²))^(1/6)⌉), bound = √3/36·|d3|/n³, d3 = B3 − 3B2 + 3B1 − B0 = 2(P0 − P1) + w(R0 + R1).
- * @see formulas.md F18 (kurbo `CubicBez::to_quads`).
+ * @see docs/formulas.md F18 (kurbo `CubicBez::to_quads`).
  * @example segmentQuadraticCount([0, 1, 0, 3], 1, 0.01).count; // 2
  */
 export function segmentQuadraticCount(
@@ -345,7 +345,7 @@ export function segmentQuadraticCount(
 }
 
 /**
- * Approximates the segment by n quadratic Béziers, uniformly split in t (formulas.md F18, kurbo `to_quads`). Piece i
+ * Approximates the segment by n quadratic Béziers, uniformly split in t (docs/formulas.md F18, kurbo `to_quads`). Piece i
  * over [t_i, t_{i+1}], h = 1/n: Q0 = P(t_i), Q2 = P(t_{i+1}), Q1 = (Q0 + Q2)/2 + h·(P′(t_i) − P′(t_{i+1}))/4, which is
  * the cubic piece's (3(C1 + C2) − (C0 + C3))/4. The pieces join in position (G0) but not in tangent.
  * The difference cubic − quadratic is d3_piece·s(1−s)(1−2s)/2 with d3_piece = d3/n³, so `bound` = √3/36·|d3|/n³

@@ -3,7 +3,7 @@
  * `HermiteSpline` is a thin facade over these.
  *
  * Segment i spans [u_i, u_{i+1}] with h_i = u_{i+1} − u_i and local t = (u − u_i)/h_i. In local Hermite form it has
- * P0 = p_i, P1 = p_{i+1}, R0 = h_i·out_i, R1 = h_i·in_{i+1} (TechNote eq. [4]; formulas.md F1), so the curve is
+ * P0 = p_i, P1 = p_{i+1}, R0 = h_i·out_i, R1 = h_i·in_{i+1} (TechNote eq. [4]; docs/formulas.md F1), so the curve is
  * x(t) = c0 + c1·t + c2·t² + c3·t³ with c0 = P0, c1 = R0, c2 = 3(P1 − P0) − 2R0 − R1, c3 = 2(P0 − P1) + R0 + R1
  * (the rows of the Hermite matrix, eq. [5]). Those power coefficients are computed once per spline.
  * @module

@@ -45,7 +45,7 @@ export function checkFinite(data: SplineData): SplineData {
 /**
  * Validates constructor options into spline data: every point and tangent finite, one dimension, at least 2
  * points, strictly increasing knots (default 0, 1, 2, …; one more when closed), the coefficients finite.
- * @throws TypeError / RangeError naming the argument, the index and the value (DESIGN.md §5).
+ * @throws TypeError / RangeError naming the argument, the index and the value (docs/design.md §5).
  * @example
  * ```ts
  * splineDataFromOptions({ points: [[0, 0], [2, 0]], tangents: [[2, 0], [2, 0]] }).coefficients; // 2-D, 1 segment

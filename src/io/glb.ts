@@ -13,7 +13,7 @@ const CHUNK_BIN = 0x004e4942;
 
 /**
  * The largest glTF input `importGLTF` reads, in bytes (256 MiB; for `.gltf` JSON, characters): a size limit on
- * untrusted input (DESIGN.md §5). Animation data is small; a file this large is almost certainly not a clip.
+ * untrusted input (docs/design.md §5). Animation data is small; a file this large is almost certainly not a clip.
  */
 export const MAX_GLTF_BYTES = 1 << 28;
 

@@ -45,7 +45,7 @@ export interface SplineInterpolation {
 }
 
 const PER_POINT = ['tension', 'continuity', 'bias'];
-/** Ranges of the per-point options by rule (DESIGN.md §5: TCB in [−1, 1]); other rules take any finite number. */
+/** Ranges of the per-point options by rule (docs/design.md §5: TCB in [−1, 1]); other rules take any finite number. */
 const PER_POINT_RANGE: Partial<Record<TangentMethod, readonly [number, number]>> = { 'kochanek-bartels': [-1, 1] };
 function rows(data: SplineData): Float64Array[] {
   const d = data.dimension;

@@ -1,6 +1,6 @@
 /**
  * SVG path data output: exact `M x y C x1 y1 x2 y2 x y … Z` for planar splines, and the number formatting it uses.
- * Every segment is written as its exact cubic Bézier (formulas.md F2), so the only loss is decimal rounding.
+ * Every segment is written as its exact cubic Bézier (docs/formulas.md F2), so the only loss is decimal rounding.
  * @module
  */
 
@@ -142,7 +142,7 @@ export class SVGPathBuilder implements PathSink {
 
 /**
  * Exact SVG path data of a planar spline: `M p0`, one absolute `C B1 B2 p_{i+1}` per segment with
- * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 (formulas.md F2), and `Z` after the last segment of a closed
+ * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 (docs/formulas.md F2), and `Z` after the last segment of a closed
  * spline (which already ends at p0, so the closing line has zero length).
  *
  * Accuracy: with `digits`, every coordinate is within ½·10^−digits of the control point; without, the text reads

@@ -48,7 +48,7 @@ const EPS = Number.EPSILON;
 
 /**
  * |x + iy| without `Math.hypot` (slow in V8). Within the documented range of speeds (≤ 10¹⁵⁰) the squares neither
- * overflow nor, at DESIGN.md's scales (≥ 10⁻⁷), underflow; {@link planarSpeedRoots} rejects a state where they did.
+ * overflow nor, at the scales of docs/design.md §5 (≥ 10⁻⁷), underflow; {@link planarSpeedRoots} rejects a state where they did.
  */
 function mag(x: number, y: number): number {
   return Math.sqrt(x * x + y * y);

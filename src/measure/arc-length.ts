@@ -1,9 +1,9 @@
 /**
- * Arc length of a spline and its inverse, with an error model (STYLE.md 18).
+ * Arc length of a spline and its inverse, with an error model (docs/design.md §7.3).
  *
  * s(u) = ∫_{u_0}^{u} |dP/du| du. Per segment the integral is adaptive Gauss–Legendre quadrature with an a-priori
  * error bound per interval (`arc-length-quadrature.ts`); across the spline a cumulative table of segment lengths is
- * memoized per spline and accuracy (STYLE.md 17). The inverse is safeguarded Newton within the segment's bracket
+ * memoized per spline and accuracy (docs/design.md §7.2). The inverse is safeguarded Newton within the segment's bracket
  * (`arc-length-solve.ts`). Every function works on the flat {@link SplineData} with one code path for any dimension.
  *
  * Error budget, for a requested `accuracy` a (absolute, length units): every table entry is within a/2 of the
@@ -13,7 +13,7 @@
  * delivered and the functions return what rounding allows. `accuracy` is absolute: on geometry of size 10⁻⁷ pass
  * about 10⁻¹⁹ for 12 significant digits; on geometry of size 10⁷ the default 10⁻⁹ is below the floor and costs no
  * more than the floor does. The squared speed |P′|² is formed in doubles, so speeds must stay within about
- * 10⁻¹⁵⁰ … 10¹⁵⁰ (far beyond DESIGN.md's 10⁻⁷ … 10⁷); below that it underflows and lengths come out as 0.
+ * 10⁻¹⁵⁰ … 10¹⁵⁰ (far beyond the 10⁻⁷ … 10⁷ of docs/design.md §5); below that it underflows and lengths come out as 0.
  * @see kurbo `ParamCurveArclen` (`arclen`, `inv_arclen`) and `CubicBez::arclen`; paper.js `Curve.getLength`.
  * @module
  */
@@ -92,7 +92,7 @@ function buildTable(data: SplineData, accuracy: number): ArcLengthTable {
  * cumulative[0] = 0, cumulative[i + 1] = cumulative[i] + ∫₀¹ |dP/dt| dt over segment i, each segment integrated by
  * adaptive Gauss–Legendre (GL-4/8/16/24 chosen by an a-priori bound, subdivision, split at sharp speed minima) with
  * an equal share accuracy/segments, summed with Neumaier's compensation.
- * @see kurbo `CubicBez::arclen` (adaptive GL); Trefethen, *ATAP*, Thm 19.3 (the bound); STYLE.md 17–18.
+ * @see kurbo `CubicBez::arclen` (adaptive GL); Trefethen, *ATAP*, Thm 19.3 (the bound); docs/design.md §7.2, §7.3.
  * @param accuracy bound on every entry's error, length units, finite and > 0; entries are as accurate as rounding
  *   allows (≈ 10⁻¹⁴ relative) when it is smaller than that.
  * @returns the shared table; zero-length segments give equal consecutive entries, never NaN.
@@ -256,7 +256,7 @@ function inverse(data: SplineData, s: number, accuracy: number): void {
  * derivative |dP/dt| (each step solves the cubic Taylor model of s, using d|P′|/dt and d²|P′|/dt²), safeguarded by
  * bisection whenever a step leaves the bracket or the speed vanishes (cusps), with the arc-length increments
  * integrated adaptively. Cost: O(log segments) plus 2–4 short integrals.
- * @see kurbo `ParamCurveArclen::inv_arclen` (ITP there; safeguarded Newton here), STYLE.md 18.
+ * @see kurbo `ParamCurveArclen::inv_arclen` (ITP there; safeguarded Newton here), docs/design.md §7.3.
  * @param s arc length, length units, any finite number; clamped to [0, L] (u_0 below, u_N above).
  * @param accuracy absolute bound in arc length: |s(result) − s| ≤ accuracy (for clamped s), down to the rounding
  *   floor ≈ 10⁻¹⁴·L. In u the error is about accuracy/|dP/du|.

@@ -1,5 +1,5 @@
 /**
- * Exact axis-aligned bounds and coordinate extrema of a spline (formulas.md F19).
+ * Exact axis-aligned bounds and coordinate extrema of a spline (docs/formulas.md F19).
  *
  * On segment s, coordinate k is the cubic x_k(t) = c0 + c1·t + c2·t² + c3·t³ (t ∈ [0, 1], u = u_s + t·h_s). Its
  * extremes over [t0, t1] are among x_k(t0), x_k(t1) and x_k at the roots of the quadratic derivative
@@ -108,7 +108,7 @@ export interface Bounds {
 
 /**
  * The exact axis-aligned bounding box of the spline over its domain [u_0, u_N]: for each coordinate k,
- * min/max of x_k over every segment's ends and the roots of x_k′ inside it (formulas.md F19).
+ * min/max of x_k over every segment's ends and the roots of x_k′ inside it (docs/formulas.md F19).
  *
  * Units: those of the points. Degenerate input needs no care: a zero-length or constant segment contributes its one
  * point; a closed spline includes its closing segment. Accuracy: as `segmentBounds` — every bound is attained by

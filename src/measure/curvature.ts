@@ -121,7 +121,7 @@ export function segmentCurvature(data: SplineData, segment: number, t: number): 
  * - in 2D, signed: κ = (x′y″ − y′x″)/(x′² + y′²)^{3/2}, positive where the curve turns counter-clockwise (to the left
  *   of its direction of travel) in a y-up frame, the standard convention (do Carmo, *Differential Geometry of Curves
  *   and Surfaces*, §1-5). In a y-down frame (SVG, canvas) positive κ turns clockwise on screen. Note that kurbo
- *   (formulas.md F19) writes κ = (C″ × C′)/|C′|³, the opposite sign;
+ *   (docs/formulas.md F19) writes κ = (C″ × C′)/|C′|³, the opposite sign;
  * - in n ≥ 3 dimensions, the magnitude κ = |P′ × P″|/|P′|³ = √(|P′|²|P″|² − (P′·P″)²)/|P′|³ (Lagrange's identity),
  *   computed without cancellation as |P″ − (T·P″)T|/|P′|², T = P′/|P′|; always ≥ 0;
  * - in 1D, 0: a curve confined to a line does not bend. (For the curvature of the graph of a 1-D spline y(u), build the
@@ -228,7 +228,7 @@ const quadraticRoots = new Float64Array(2);
  * changes of x′y″ − y′x″ inside each segment, ascending.
  *
  * On a segment, (P′ × P″)/2 = (c1×c2) + 3(c1×c3)·t + 3(c2×c3)·t², a quadratic in t; in Bézier form
- * (a×b) + (a×c)t + (b×c)t² with a = B1 − B0, b = B2 − 2B1 + B0, c = B3 − 3B2 + 3B1 − B0 (formulas.md F19, kurbo
+ * (a×b) + (a×c)t + (b×c)t² with a = B1 − B0, b = B2 − 2B1 + B0, c = B3 − 3B2 + 3B1 − B0 (docs/formulas.md F19, kurbo
  * `CubicBez::inflections`). Its simple roots in t ∈ [0, 1) are reported as u = u_s + t·h_s, a root at a shared
  * knot once (as t = 0 of the segment that starts there). The two ends u_0 and u_N of an open spline are never
  * reported: no sign change can be seen there (a natural spline has κ = 0 at both ends by construction).

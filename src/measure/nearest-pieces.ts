@@ -1,5 +1,5 @@
 /**
- * The pieces of a spline's segments and the box tree over them that `nearest` culls with (STYLE.md item 19).
+ * The pieces of a spline's segments and the box tree over them that `nearest` culls with (docs/design.md §7.4).
  *
  * Each segment is cut into 2^k equal pieces (`splitDepths`); a piece's box is the padded hull of its Bézier control
  * points, from P and P′ at its ends (no root finding, no square root), and the tree is `buildBoxTree`'s Morton-order

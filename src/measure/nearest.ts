@@ -1,5 +1,5 @@
 /**
- * The exact nearest point of a spline to a query point q, in any dimension (STYLE.md item 19, formulas.md F19).
+ * The exact nearest point of a spline to a query point q, in any dimension (docs/design.md §7.4, docs/formulas.md F19).
  *
  * On segment s, D(t) = |P(t) − q|² is a sextic in t ∈ [0, 1]; its stationary points are the roots of the quintic
  * D′(t)/2 = (P(t) − q)·P′(t). The nearest point is at one of those roots or at an end t = 0, t = 1. The roots come
@@ -55,7 +55,7 @@ let bestU = Number.POSITIVE_INFINITY;
 let bestSegment = 0;
 let bestT = 0;
 
-/** Offers P(t) of segment s as a candidate; t = 1 is mapped to the start of the next segment (DESIGN.md §4). */
+/** Offers P(t) of segment s as a candidate; t = 1 is mapped to the start of the next segment (docs/design.md §4). */
 function offer(data: SplineData, s: number, t: number, q: Float64Array, segments: number): void {
   const { dimension: d, coefficients: c, knots } = data;
   let sum = 0;
@@ -231,10 +231,10 @@ function checkOut(out: NearestResult, d: number): Float64Array {
  * The point of the spline nearest to q: the minimum of |P(u) − q| over the domain [u_0, u_N] (no extrapolation).
  *
  * Method: on every segment that the hierarchy cannot rule out, all roots t ∈ [0, 1] of the quintic
- * (P(t) − q)·P′(t) (formed from the power coefficients, formulas.md F19) and the ends t = 0, 1 are compared
+ * (P(t) − q)·P′(t) (formed from the power coefficients, docs/formulas.md F19) and the ends t = 0, 1 are compared
  * (kurbo `ParamCurveNearest`). Missing a double root of the quintic cannot change the answer: it is a flat spot of
  * D(t) = |P(t) − q|², not a strict minimum, and the ends and the critical points around it are compared too.
- * @see STYLE.md item 19; kurbo `CubicBez::nearest` (quintic solver).
+ * @see docs/design.md §7.4; kurbo `CubicBez::nearest` (quintic solver).
  *
  * @param q the query, `dimension` finite coordinates.
  * @param out a result to overwrite (its `point` must be a Float64Array of length ≥ dimension); allocated if omitted.

@@ -1,6 +1,6 @@
 /**
  * The renderer-free indexed triangle mesh that sweeps, extrusions, lathes and surfaces produce, and the writers and
- * readers take: `Float32Array` positions, normals and uvs plus `Uint32Array` indices (STYLE.md item 22).
+ * readers take: `Float32Array` positions, normals and uvs plus `Uint32Array` indices (docs/design.md §7.6).
  * @module
  */
 import { describe } from '../base/validate.ts';

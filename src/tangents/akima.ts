@@ -1,5 +1,5 @@
 /**
- * The `akima` and `makima` tangent rules (formulas.md F14), equal to SciPy 1.17 `Akima1DInterpolator` with
+ * The `akima` and `makima` tangent rules (docs/formulas.md F14), equal to SciPy 1.17 `Akima1DInterpolator` with
  * `method='akima'` and `method='makima'`.
  *
  * Per coordinate, with chord slopes δ_i = (x_{i+1} − x_i)/h_i, the tangent at knot i uses δ_{i−2}, δ_{i−1}, δ_i, δ_{i+1}:

@@ -1,11 +1,11 @@
 /**
- * Cardinal-spline tangents (formulas.md F8): the non-uniform Catmull–Rom tangent (F5) scaled by 1 − τ,
+ * Cardinal-spline tangents (docs/formulas.md F8): the non-uniform Catmull–Rom tangent (F5) scaled by 1 − τ,
  *
  *   m_i = (1 − τ_i)·(h_i·v_{i−1} + h_{i−1}·v_i) / (h_{i−1} + h_i)
  *
  * with h_i = u_{i+1} − u_i and v_i = (x_{i+1} − x_i)/h_i. On uniform knots this is (1 − τ_i)(x_{i+1} − x_{i−1})/2,
  * the classic cardinal spline; non-uniformly it is what the Python package `splines` 0.3.3 computes for
- * `KochanekBartels` with T = τ, C = B = 0, which is the non-uniform form formulas.md F8 prefers.
+ * `KochanekBartels` with T = τ, C = B = 0, which is the non-uniform form docs/formulas.md F8 prefers.
  * Convention: τ = 0 is Catmull–Rom and τ = 1 gives zero tangents (Kochanek–Bartels "tension"; d3-shape, vtk.js),
  * not three.js's multiplier (where 0.5 is Catmull–Rom). Source: Kochanek & Bartels 1984, eq. 4,
  * doi 10.1145/800031.808575.
@@ -44,7 +44,7 @@ export function perPointOption(
 }
 
 /**
- * Cardinal tangents dP/du, m_i = (1 − τ_i)·F5 (formulas.md F8). C1: `inTangents` and `outTangents` are the same
+ * Cardinal tangents dP/du, m_i = (1 − τ_i)·F5 (docs/formulas.md F8). C1: `inTangents` and `outTangents` are the same
  * array.
  *
  * - `tension`: one τ per point, any finite value. τ = 0 is Catmull–Rom, 0 < τ < 1 shortens the tangents, τ = 1 makes

@@ -1,5 +1,5 @@
 /**
- * Non-uniform Catmull–Rom tangents (formulas.md F5), and the three-point kernel shared by the local rules
+ * Non-uniform Catmull–Rom tangents (docs/formulas.md F5), and the three-point kernel shared by the local rules
  * (catmull-rom, cardinal, kochanek-bartels, finite-difference).
  *
  * With h_i = u_{i+1} − u_i and chord velocities v_i = (x_{i+1} − x_i)/h_i, the tangent at knot i is
@@ -95,11 +95,11 @@ const catmullRomWeights: KnotWeights = (_i, hPrev, hNext, w) => {
 };
 
 /**
- * Non-uniform Catmull–Rom tangents dP/du: m_i = (h_i·v_{i−1} + h_{i−1}·v_i)/(h_{i−1} + h_i) (formulas.md F5,
+ * Non-uniform Catmull–Rom tangents dP/du: m_i = (h_i·v_{i−1} + h_{i−1}·v_i)/(h_{i−1} + h_i) (docs/formulas.md F5,
  * `splines.CatmullRom`). C1: `inTangents` and `outTangents` are the same array.
  *
  * - Open splines: interior knots by the formula; ends from `problem.ends` (`'default'`/`'natural'`: second derivative
- *   zero at the end, formulas.md F11; `'clamped'`: the given tangents). Two points give the straight chord.
+ *   zero at the end, docs/formulas.md F11; `'clamped'`: the given tangents). Two points give the straight chord.
  * - Closed splines: every knot is interior; point 0's previous neighbour is point n−1 across h_{n−1} = u_n − u_{n−1}.
  * - Units: length per unit of u. Repeated points give zero chord velocities, never NaN.
  * - Accuracy: each component is a two-term weighted sum, within a few ulps of |w₀·v_{i−1}| + |w₁·v_i|.

@@ -9,7 +9,7 @@ import type { TangentProblem } from './types.ts';
  * Writes the "natural" end tangent: the tangent at one end of a single segment that makes the second derivative
  * vanish there, given the tangent at the segment's other end.
  *
- * m_end = 3·(x_far − x_end)/(2·h) − m_far/2 at the start (formulas.md F11, splines `_natural_tangent`); at the
+ * m_end = 3·(x_far − x_end)/(2·h) − m_far/2 at the start (docs/formulas.md F11, splines `_natural_tangent`); at the
  * finish, x_far and x_end swap roles and the sign of the chord flips: m_end = 3·(x_end − x_far)/(2·h) − m_far/2.
  *
  * @param atStart true for the first knot (segment 0), false for the last knot (segment n−2).
@@ -76,7 +76,7 @@ export interface Chords {
   readonly slope: Float64Array;
 }
 
-/** Computes the knot intervals and chord velocities (formulas.md notation Δ_i and v_i) shared by the global rules. */
+/** Computes the knot intervals and chord velocities (docs/formulas.md notation Δ_i and v_i) shared by the global rules. */
 export function chords(problem: TangentProblem): Chords {
   const { dimension: d, count: n, points, knots, closed } = problem;
   const segments = closed ? n : n - 1;

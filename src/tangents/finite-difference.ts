@@ -5,9 +5,9 @@
  *
  * as in the "Finite difference" section of Wikipedia's *Cubic Hermite spline* article,
  * m_k = (p_{k+1} − p_k)/(2(t_{k+1} − t_k)) + (p_k − p_{k−1})/(2(t_k − t_{k−1})). Blender's AUTO handles without
- * smoothing use the same mean slope (formulas.md F17).
+ * smoothing use the same mean slope (docs/formulas.md F17).
  *
- * Compared with Catmull–Rom (formulas.md F5), which weights each chord velocity by the *opposite* interval,
+ * Compared with Catmull–Rom (docs/formulas.md F5), which weights each chord velocity by the *opposite* interval,
  * m_i = (h_i·v_{i−1} + h_{i−1}·v_i)/(h_{i−1} + h_i), this rule weights both equally. On uniform knots the two agree,
  * (x_{i+1} − x_{i−1})/(2h). On non-uniform knots finite-difference minus Catmull–Rom is
  * (h_{i−1} − h_i)(v_{i−1} − v_i)/(2(h_{i−1} + h_i)): relative to Catmull–Rom, finite-difference gives more weight to

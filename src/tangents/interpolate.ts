@@ -11,7 +11,7 @@ import type { ResolvedEnds, Tangents } from './types.ts';
 /** An end condition: natural (second derivative zero), closed, not-a-knot (natural method), or clamped tangents. */
 export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [ArrayLike<number>, ArrayLike<number>];
 
-/** Options of `HermiteSpline.interpolate`. See DESIGN.md §4 and formulas.md for each rule. */
+/** Options of `HermiteSpline.interpolate`. See docs/design.md §4 and docs/formulas.md for each rule. */
 export interface InterpolateOptions {
   /** The tangent rule; default `'catmull-rom'`. */
   readonly method?: TangentMethod;
@@ -25,7 +25,7 @@ export interface InterpolateOptions {
   readonly continuity?: number | ArrayLike<number>;
   /** Kochanek–Bartels bias in [−1, 1]: one number or one per point. */
   readonly bias?: number | ArrayLike<number>;
-  /** End conditions; default `'natural'` for the local rules (see DESIGN.md §4 for monotone and natural). */
+  /** End conditions; default `'natural'` for the local rules (see docs/design.md §4 for monotone and natural). */
   readonly ends?: Ends;
   /** Same as `ends: 'closed'`. */
   readonly closed?: boolean;
@@ -44,7 +44,7 @@ export interface Interpolated {
 
 /**
  * Knots from chord lengths: u_0 = 0, u_{i+1} = u_i + |p_{i+1} − p_i|^α (and one more, back to p_0, when closed).
- * Yuksel, Schaefer & Keyser 2011 (formulas.md F6): α = ½ is the only member of the family with no cusps or
+ * Yuksel, Schaefer & Keyser 2011 (docs/formulas.md F6): α = ½ is the only member of the family with no cusps or
  * self-intersections within a segment.
  * @throws RangeError if α > 0 and two consecutive points coincide (or are so close that their knots round to the
  *   same value), since their knots would be equal.

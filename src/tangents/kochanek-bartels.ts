@@ -1,5 +1,5 @@
 /**
- * Kochanek–Bartels (TCB) tangents, time-based non-uniform form (formulas.md F9).
+ * Kochanek–Bartels (TCB) tangents, time-based non-uniform form (docs/formulas.md F9).
  *
  * Per point, tension T, continuity C and bias B in [−1, 1] give
  *   a = (1−T)(1+C)(1+B),  b = (1−T)(1−C)(1−B),  c = (1−T)(1−C)(1+B),  d = (1−T)(1+C)(1−B),
@@ -19,7 +19,7 @@ import { type KnotWeights, localTangents } from './catmull-rom.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /**
- * Kochanek–Bartels tangents dP/du (formulas.md F9): `outTangents[i]` starts segment i with coefficients a, b;
+ * Kochanek–Bartels tangents dP/du (docs/formulas.md F9): `outTangents[i]` starts segment i with coefficients a, b;
  * `inTangents[i]` ends segment i−1 with c, d. The two arrays are always distinct.
  *
  * - `tension`, `continuity`, `bias`: one value per point, each in [−1, 1]. On an open spline the values of points 0
@@ -70,7 +70,7 @@ export function kochanekBartelsTangents(
 
 /**
  * The `'kochanek-bartels'` rule: {@link kochanekBartelsTangents} with the options `tension`, `continuity` and `bias`,
- * each one number or one per point in [−1, 1] (DESIGN.md §5), default 0. At least 2 points open, 3 closed.
+ * each one number or one per point in [−1, 1] (docs/design.md §5), default 0. At least 2 points open, 3 closed.
  * @throws TypeError / RangeError naming the option and the index, e.g. `tension[3] must be in [-1, 1], got 2`.
  * @example
  * kochanekBartelsRule.tangents(problem, { tension: 0.2, continuity: [0, -1, 0], bias: 0 }).inTangents;

@@ -1,5 +1,5 @@
 /**
- * The `monotone` tangent rule: PCHIP (formulas.md F13), equal to SciPy 1.17 `PchipInterpolator`.
+ * The `monotone` tangent rule: PCHIP (docs/formulas.md F13), equal to SciPy 1.17 `PchipInterpolator`.
  *
  * With h_i = u_{i+1} − u_i and chord slopes δ_i = (x_{i+1} − x_i)/h_i, per coordinate:
  * - interior knot i: m_i = 0 if δ_{i−1} = 0, δ_i = 0 or sign δ_{i−1} ≠ sign δ_i (a local extremum or flat piece);

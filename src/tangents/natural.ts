@@ -1,5 +1,5 @@
 /**
- * The `natural` tangent rule: the C2 cubic spline (formulas.md F11), equal to SciPy 1.17 `CubicSpline`.
+ * The `natural` tangent rule: the C2 cubic spline (docs/formulas.md F11), equal to SciPy 1.17 `CubicSpline`.
  *
  * With h_i = u_{i+1} − u_i and chord slopes δ_i = (x_{i+1} − x_i)/h_i, C2 continuity at an interior knot i is
  *   h_i·m_{i−1} + 2(h_{i−1} + h_i)·m_i + h_{i−1}·m_{i+1} = 3(h_i·δ_{i−1} + h_{i−1}·δ_i),
@@ -27,7 +27,7 @@ const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'cl
 /**
  * Computes the C2 spline's tangents dP/du (per unit of the knot parameter), coordinate by coordinate.
  *
- * Formula: the tridiagonal system in this module's header (formulas.md F11). Ends: `'default'` and `'natural'` give
+ * Formula: the tridiagonal system in this module's header (docs/formulas.md F11). Ends: `'default'` and `'natural'` give
  * x″ = 0, `'clamped'` the given vectors, `'not-a-knot'` SciPy's not-a-knot; `closed` gives periodic ends.
  *
  * @param problem n ≥ 2 points (open or closed), strictly increasing knots (n, or n + 1 when closed), any dimension.

@@ -171,7 +171,7 @@ describe('KeyframeTrack basics', () => {
   });
 });
 
-describe('KeyframeTrack input errors (DESIGN.md §5)', () => {
+describe('KeyframeTrack input errors (docs/design.md §5)', () => {
   const ok = { times: [0, 1, 2], values: [0, 1, 0] };
   const cases: [string, unknown, ErrorConstructor, RegExp][] = [
     ['non-object', 5, TypeError, /options must be an object, got 5/],

@@ -5,7 +5,7 @@ import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import { randomTimes } from './helpers.ts';
 
-describe("tangentMode 'weighted' (Unity weighted keys, formulas.md F16)", () => {
+describe("tangentMode 'weighted' (Unity weighted keys, docs/formulas.md F16)", () => {
   test('weights of ⅓ equal the Hermite track: value, velocity and acceleration', () =>
     withSeed(SEED, () => {
       const r = rng(SEED);

@@ -9,7 +9,7 @@ import { type Rng, rng, withSeed } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
 
-/** The parabola (t, t²), exactly (STYLE.md item 14). */
+/** The parabola (t, t²), exactly (docs/design.md §7.7). */
 const parabola = () =>
   new HermiteSpline({
     points: [
@@ -24,7 +24,7 @@ const parabola = () =>
 
 /**
  * Independent brute force over every segment (no hierarchy): the power form of each segment is rebuilt from its
- * Bézier control points (formulas.md F2), the quintic (P − q)·P′ is multiplied out generically, and every root in
+ * Bézier control points (docs/formulas.md F2), the quintic (P − q)·P′ is multiplied out generically, and every root in
  * [0, 1] and both ends are compared, with distances measured through `spline.point`.
  */
 function bruteForce(spline: HermiteSpline, q: readonly number[]): { u: number; distance: number } {

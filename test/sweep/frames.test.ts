@@ -23,7 +23,7 @@ function randomPath(r: ReturnType<typeof rng>, closed: boolean): HermiteSpline {
 describe('orthonormality', () => {
   test('RMF and Frenet frames are orthonormal and right-handed to 1e-12 on random paths', () => {
     // Tolerance: each frame is normalized and made orthogonal by one Gram–Schmidt step and a cross product, so the
-    // error is a few ε (measured ≤ 1e-15); 1e-12 is the contract of STYLE.md 22.
+    // error is a few ε (measured ≤ 1e-15); 1e-12 is the contract of docs/design.md §7.6.
     const r = rng(SEED);
     withSeed(SEED, () => {
       for (let trial = 0; trial < 20; trial++) {

@@ -177,7 +177,7 @@ export function randomKnots(r: Rng, count: number, lo: number, hi: number): numb
 }
 
 /**
- * x″ of segment i, coordinate k, at its start (t = 0) or end (t = 1), from points and R = h·m (DESIGN §3):
+ * x″ of segment i, coordinate k, at its start (t = 0) or end (t = 1), from points and R = h·m (docs/design.md §3):
  * (−6P0 + 6P1 − 4R0 − 2R1)/h² at t = 0 and (6P0 − 6P1 + 2R0 + 4R1)/h² at t = 1.
  */
 export function segmentSecondDerivative(p: TangentProblem, tg: Tangents, i: number, k: number, atEnd: boolean): number {

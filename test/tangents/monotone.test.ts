@@ -14,7 +14,7 @@ function problem(points: number[][], knots: number[], ends: ResolvedEnds = { kin
   return makeProblem(points, knots, { ends, closed });
 }
 
-/** Coordinate k of segment i at local t (Hermite basis with R = h·m, DESIGN §3). */
+/** Coordinate k of segment i at local t (Hermite basis with R = h·m, docs/design.md §3). */
 function hermiteAt(p: TangentProblem, tg: Tangents, i: number, k: number, t: number): number {
   const { dimension: d, count: n, points, knots } = p;
   const j = (i + 1) % n;

@@ -19,7 +19,7 @@ function randomProblem(r: Rng, n: number, d: number, ends: ResolvedEnds['kind'],
   return problem(r.points(n, d, -10, 10), knots, e, closed);
 }
 
-/** x″ at the start (t = 0) and end (t = 1) of segment i, and x‴ on it, for coordinate k (DESIGN §3: R = h·m). */
+/** x″ at the start (t = 0) and end (t = 1) of segment i, and x‴ on it, for coordinate k (docs/design.md §3: R = h·m). */
 function segmentDerivatives(p: TangentProblem, t: Tangents, i: number, k: number) {
   const { dimension: d, count: n, points, knots } = p;
   const j = (i + 1) % n;
@@ -46,7 +46,7 @@ const arb = (min: number) =>
   fc.record({ n: fc.integer({ min, max: 12 }), d: fc.integer({ min: 1, max: 3 }), seed: fc.nat() });
 
 describe('naturalTangents: SciPy 1.17.1 CubicSpline golden values', () => {
-  // x = [0, 1, 3, 3.5, 6]; y = [0, 2, 1, 4, 0]   (formulas.md F11's non-uniform example)
+  // x = [0, 1, 3, 3.5, 6]; y = [0, 2, 1, 4, 0]   (docs/formulas.md F11's non-uniform example)
   const x = [0, 1, 3, 3.5, 6];
   const y = [[0], [2], [1], [4], [0]];
   test("bc_type='natural' (and the default ends)", () => {
