@@ -15,12 +15,13 @@ import {
   setSegmentBezier,
   setSegmentVector,
 } from '../model/commands.ts';
-import type { KnotMode, Mode, Selection, Vec } from '../model/types.ts';
+import { tangentOfArrowMoved, tangentOfHandle } from '../model/handle-tips.ts';
+import type { KnotMode, Mode, Selection } from '../model/types.ts';
 import { handleTip } from '../view/handles.ts';
 import { segmentControls } from '../view/scene-segment.ts';
 import { screenPoint, zoomAbout } from '../view/viewport.ts';
 import { type EditorContext, gestureKey } from './context.ts';
-import { describeTarget, fmt } from './pointer.ts';
+import { describeTarget, fmt } from './describe.ts';
 
 export class Actions {
   readonly #ctx: EditorContext;
@@ -190,18 +191,16 @@ export class Actions {
         const spline = built(c.doc.spline).spline;
         const tip = spline && handleTip(spline, sel.index, sel.kind);
         if (!tip) return;
-        const t: Vec = [tip[0] + dx, tip[1] + dy];
-        const r: Vec = sel.kind === 'out' ? [3 * (t[0] - k.x), 3 * (t[1] - k.y)] : [3 * (k.x - t[0]), 3 * (k.y - t[1])];
+        const r = tangentOfHandle([k.x, k.y], [tip[0] + dx, tip[1] + dy], sel.kind);
         edit = setHandle(c, sel.index, sel.kind, r, breaks);
       }
     } else if (sel.kind !== 'keys') {
       const s = c.doc.segment;
       if (sel.kind === 'p0' || sel.kind === 'p1')
         edit = setSegmentVector(c, sel.kind, [s[sel.kind][0] + dx, s[sel.kind][1] + dy]);
-      else if (sel.kind === 'r0' || sel.kind === 'r1') {
-        const k = s.handleScale;
-        edit = setSegmentVector(c, sel.kind, [s[sel.kind][0] + dx / k, s[sel.kind][1] + dy / k]);
-      } else {
+      else if (sel.kind === 'r0' || sel.kind === 'r1')
+        edit = setSegmentVector(c, sel.kind, tangentOfArrowMoved(s[sel.kind], [dx, dy], s.handleScale));
+      else {
         const b = segmentControls(s, true)[sel.kind]!;
         edit = setSegmentBezier(c, sel.kind, [b[0] + dx, b[1] + dy]);
       }

@@ -5,6 +5,7 @@
  */
 import type { HermiteSpline, TangentMethod } from 'hermite';
 import { built, currentR, spacing } from './build.ts';
+import { tangentOfHandle } from './handle-tips.ts';
 import type { Content, Knot, KnotMode, SegmentBasis, SegmentModel, Selection, SplineModel, Vec } from './types.ts';
 
 /** The result of a command. */
@@ -258,9 +259,8 @@ export function setSegmentVector(c: Content, key: 'p0' | 'p1' | 'r0' | 'r1', v: 
 /** Drags a Bézier control point: B1 = P0 + w·R0/3, B2 = P1 − w·R1/3 (TechNote eq. [6] with the weight). */
 export function setSegmentBezier(c: Content, key: 'b1' | 'b2', b: Vec): Edit | null {
   const s = c.doc.segment;
-  const k = 3 / s.weight;
-  if (key === 'b1') return setSegmentVector(c, 'r0', [k * (b[0] - s.p0[0]), k * (b[1] - s.p0[1])]);
-  return setSegmentVector(c, 'r1', [k * (s.p1[0] - b[0]), k * (s.p1[1] - b[1])]);
+  if (key === 'b1') return setSegmentVector(c, 'r0', tangentOfHandle(s.p0, b, 'out', s.weight));
+  return setSegmentVector(c, 'r1', tangentOfHandle(s.p1, b, 'in', s.weight));
 }
 
 export function setWeight(c: Content, weight: number): Edit | null {

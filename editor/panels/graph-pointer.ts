@@ -1,52 +1,33 @@
 /**
- * Graph mode's pointer gestures: select and drag keys (one undo step per drag), drag the handles of selected keys,
- * box select, pan, scrub the play head in the ruler, wheel zoom, double-click to add a key.
+ * Graph mode's pointer input: a press starts one of the gestures of `graph-gestures/` (drag keys, drag a handle of a
+ * selected key, box select, pan, scrub the play head in the ruler) or toggles a key in the selection; the wheel zooms
+ * about the pointer and a double-click adds a key.
  * @module
  */
-import type { Store } from '../model/store.ts';
-import { addKey, keyHandles, keySelection, moveKeys, selectedKeys, setKeyHandle } from '../model/track.ts';
-import type { Channel, GraphWindow, TrackKey } from '../model/types.ts';
+import { addKey, keyHandles } from '../model/track.ts';
 import { RULER } from './graph-draw.ts';
-import { pan, type Size, toScreen, toWorld, zoomAbout } from './graph-window.ts';
+import { CLICK, type GraphGesture, type GraphHost, keysOf, selectedOf, selectKeys } from './graph-gesture.ts';
+import { boxSelect } from './graph-gestures/box.ts';
+import { dragKeyHandle } from './graph-gestures/key-handle.ts';
+import { dragKeys } from './graph-gestures/keys.ts';
+import { panGraph } from './graph-gestures/pan.ts';
+import { scrub } from './graph-gestures/scrub.ts';
+import { toScreen, toWorld, zoomAbout } from './graph-window.ts';
 
 /** Pick radius, CSS pixels. */
 const HIT = 8;
-/** A press that moves less than this is a click, CSS pixels. */
-const CLICK = 3;
-/** Frames per second of Ctrl-drag snapping and of nudging. */
-export const FPS = 30;
 
-export interface GraphHost {
-  readonly store: Store;
-  readonly canvas: HTMLCanvasElement;
-  channel(): Channel;
-  win(): GraphWindow;
-  size(): Size;
-  setWindow(win: GraphWindow): void;
-  setTime(t: number): void;
-  setBox(box: { x0: number; y0: number; x1: number; y1: number } | null): void;
-  announce(msg: string): void;
+interface Active {
+  readonly gesture: GraphGesture;
+  /** Where the press was, CSS pixels. */
+  readonly x: number;
+  readonly y: number;
+  dragged: boolean;
 }
-
-type Gesture =
-  | {
-      kind: 'keys';
-      base: readonly TrackKey[];
-      indices: readonly number[];
-      grabbed: number;
-      x: number;
-      y: number;
-      moved: boolean;
-      collapse: boolean;
-    }
-  | { kind: 'handle'; index: number; side: 'in' | 'out' }
-  | { kind: 'box'; x0: number; y0: number; x1: number; y1: number; mode: 'replace' | 'add' | 'toggle' }
-  | { kind: 'pan'; x: number; y: number }
-  | { kind: 'scrub' };
 
 export class GraphPointer {
   readonly #h: GraphHost;
-  #gesture: Gesture | null = null;
+  #active: Active | null = null;
 
   constructor(host: GraphHost) {
     this.#h = host;
@@ -66,7 +47,7 @@ export class GraphPointer {
   }
 
   get dragging(): boolean {
-    return this.#gesture !== null;
+    return this.#active !== null;
   }
 
   /** CSS pixels from the canvas's content box (the border is not part of it). */
@@ -76,20 +57,12 @@ export class GraphPointer {
     return [e.clientX - r.left - c.clientLeft, e.clientY - r.top - c.clientTop];
   }
 
-  #keys(): readonly TrackKey[] {
-    return this.#h.store.content.doc.animation[this.#h.channel()];
-  }
-
-  #selected(): readonly number[] {
-    return selectedKeys(this.#h.store.content.selection, this.#h.channel());
-  }
-
   #hitKey(x: number, y: number): number {
     const win = this.#h.win();
     const size = this.#h.size();
     let best = -1;
     let bestD = HIT;
-    this.#keys().forEach((k, i) => {
+    keysOf(this.#h).forEach((k, i) => {
       const [kx, ky] = toScreen(win, size, k.t, k.v);
       const d = Math.hypot(kx - x, ky - y);
       if (d <= bestD) {
@@ -103,8 +76,8 @@ export class GraphPointer {
   #hitHandle(x: number, y: number): { index: number; side: 'in' | 'out' } | null {
     const win = this.#h.win();
     const size = this.#h.size();
-    const keys = this.#keys();
-    const sel = this.#selected();
+    const keys = keysOf(this.#h);
+    const sel = selectedOf(this.#h);
     if (sel.length > 64) return null;
     let best: { index: number; side: 'in' | 'out' } | null = null;
     let bestD = HIT;
@@ -124,10 +97,6 @@ export class GraphPointer {
     return best;
   }
 
-  #select(indices: Iterable<number>): void {
-    this.#h.store.select(keySelection(this.#h.channel(), indices));
-  }
-
   #down(e: PointerEvent): void {
     const h = this.#h;
     h.canvas.focus();
@@ -136,112 +105,40 @@ export class GraphPointer {
     h.store.seal();
     const handle = e.button === 0 ? this.#hitHandle(x, y) : null;
     const key = e.button === 0 && !handle ? this.#hitKey(x, y) : -1;
-    if (e.button === 1 || (e.altKey && !handle && key < 0)) this.#gesture = { kind: 'pan', x, y };
-    else if (handle) this.#gesture = { kind: 'handle', ...handle };
+    let gesture: GraphGesture;
+    if (e.button === 1 || (e.altKey && !handle && key < 0)) gesture = panGraph(h, x, y);
+    else if (handle) gesture = dragKeyHandle(h, handle.index, handle.side);
     else if (key >= 0) {
-      const sel = this.#selected();
-      const toggle = e.shiftKey || e.ctrlKey || e.metaKey;
-      if (toggle) {
-        this.#select(sel.includes(key) ? sel.filter((i) => i !== key) : [...sel, key]);
+      const sel = selectedOf(h);
+      if (e.shiftKey || e.ctrlKey || e.metaKey) {
+        selectKeys(h, sel.includes(key) ? sel.filter((i) => i !== key) : [...sel, key]);
         return;
       }
-      if (!sel.includes(key)) this.#select([key]);
-      const indices = this.#selected();
-      this.#gesture = {
-        kind: 'keys',
-        base: this.#keys(),
-        indices,
-        grabbed: key,
-        x,
-        y,
-        moved: false,
-        collapse: indices.length > 1,
-      };
-    } else if (y > h.size().h - RULER) {
-      this.#gesture = { kind: 'scrub' };
-      h.setTime(toWorld(h.win(), h.size(), x, y)[0]);
-    } else {
-      const mode = e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'toggle' : 'replace';
-      this.#gesture = { kind: 'box', x0: x, y0: y, x1: x, y1: y, mode };
-    }
+      if (!sel.includes(key)) selectKeys(h, [key]);
+      gesture = dragKeys(h, key, x, y);
+    } else if (y > h.size().h - RULER) gesture = scrub(h, x, y);
+    else gesture = boxSelect(h, x, y, e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'toggle' : 'replace');
+    this.#active = { gesture, x, y, dragged: false };
     h.canvas.setPointerCapture(e.pointerId);
     e.preventDefault();
   }
 
   #move(e: PointerEvent): void {
-    const g = this.#gesture;
-    if (!g) return;
-    const h = this.#h;
+    const a = this.#active;
+    if (!a) return;
     const [x, y] = this.#local(e);
-    const win = h.win();
-    const size = h.size();
-    const store = h.store;
-    if (g.kind === 'keys') {
-      if (!g.moved && Math.hypot(x - g.x, y - g.y) < CLICK) return;
-      g.moved = true;
-      let dx = x - g.x;
-      let dy = y - g.y;
-      if (e.shiftKey) {
-        if (Math.abs(dx) >= Math.abs(dy)) dy = 0;
-        else dx = 0;
-      }
-      let dt = (dx / size.w) * (win.t1 - win.t0);
-      const dv = (-dy / size.h) * (win.v1 - win.v0);
-      if (e.ctrlKey || e.metaKey) {
-        const t = g.base[g.grabbed]!.t;
-        dt = Math.round((t + dt) * FPS) / FPS - t;
-      }
-      store.apply(moveKeys(store.content, h.channel(), g.base, g.indices, dt, dv), 'graph-drag');
-    } else if (g.kind === 'handle') {
-      const keys = this.#keys();
-      const k = keys[g.index];
-      if (!k) return;
-      const [t, v] = toWorld(win, size, x, y);
-      const neighbour = keys[g.index + (g.side === 'out' ? 1 : -1)];
-      if (!neighbour) return;
-      const span = Math.abs(neighbour.t - k.t);
-      const along = Math.max(span * 1e-3, g.side === 'out' ? t - k.t : k.t - t);
-      const slope = g.side === 'out' ? (v - k.v) / along : (k.v - v) / along;
-      const edit = setKeyHandle(store.content, h.channel(), g.index, g.side, slope, along / span, e.altKey);
-      store.apply(edit, 'graph-handle');
-    } else if (g.kind === 'box') {
-      g.x1 = x;
-      g.y1 = y;
-      h.setBox(g);
-    } else if (g.kind === 'pan') {
-      h.setWindow(pan(win, size, x - g.x, y - g.y));
-      g.x = x;
-      g.y = y;
-    } else h.setTime(toWorld(win, size, x, y)[0]);
+    if (!a.dragged && !(Math.hypot(x - a.x, y - a.y) < CLICK)) a.dragged = true;
+    const ctrl = e.ctrlKey || e.metaKey;
+    a.gesture.move({ x, y, shift: e.shiftKey, ctrl, alt: e.altKey, dragged: a.dragged });
   }
 
   #up(e: PointerEvent): void {
-    const g = this.#gesture;
-    if (!g) return;
-    this.#gesture = null;
+    const a = this.#active;
+    if (!a) return;
+    this.#active = null;
     const h = this.#h;
     if (h.canvas.hasPointerCapture(e.pointerId)) h.canvas.releasePointerCapture(e.pointerId);
-    if (g.kind === 'keys' && !g.moved && g.collapse) this.#select([g.grabbed]);
-    if (g.kind === 'box') {
-      h.setBox(null);
-      const small = Math.hypot(g.x1 - g.x0, g.y1 - g.y0) < CLICK;
-      const win = h.win();
-      const size = h.size();
-      const [xa, xb] = [Math.min(g.x0, g.x1), Math.max(g.x0, g.x1)];
-      const [ya, yb] = [Math.min(g.y0, g.y1), Math.max(g.y0, g.y1)];
-      const inside: number[] = [];
-      if (!small) {
-        this.#keys().forEach((k, i) => {
-          const [kx, ky] = toScreen(win, size, k.t, k.v);
-          if (kx >= xa && kx <= xb && ky >= ya && ky <= yb) inside.push(i);
-        });
-      }
-      const sel = this.#selected();
-      if (g.mode === 'replace') this.#select(inside);
-      else if (g.mode === 'add') this.#select([...sel, ...inside]);
-      else this.#select([...sel.filter((i) => !inside.includes(i)), ...inside.filter((i) => !sel.includes(i))]);
-      if (!small) h.announce(`${this.#selected().length} keys selected`);
-    }
+    a.gesture.end(a.dragged);
     h.store.seal();
   }
 

@@ -1,8 +1,8 @@
 /**
  * Graph mode: one animation channel as value against time, on a canvas of its own over the curve canvas, with a
  * preview of the object the channels animate. The key selection is the document selection (undoable and saved
- * like a knot's); the window is saved with the session. Gestures are in `graph-pointer.ts`, keys in
- * `graph-keys.ts`, drawing in `graph-draw.ts` and `graph-preview.ts`.
+ * like a knot's); the window is saved with the session. Gestures are in `graph-pointer.ts` and `graph-gestures/`,
+ * keys in `graph-keys.ts`, drawing in `graph-draw.ts` and `graph-preview.ts`.
  * @module
  */
 import { WRAP_MODES, type WrapMode } from 'hermite';
@@ -39,8 +39,9 @@ import {
 import { readPalette } from '../view/palette.ts';
 import { $, setText } from './dom.ts';
 import { drawGraph } from './graph-draw.ts';
+import { FPS } from './graph-gesture.ts';
 import { installGraphKeys } from './graph-keys.ts';
-import { FPS, GraphPointer } from './graph-pointer.ts';
+import { GraphPointer } from './graph-pointer.ts';
 import { drawPreview } from './graph-preview.ts';
 import { frameKeys, type Size, zoomAbout } from './graph-window.ts';
 

@@ -159,10 +159,14 @@ export class ImportExport {
   }
 
   async copySnippet(): Promise<void> {
-    const text = typeScriptSnippet(this.#ctx.store.session);
+    await this.#copy(typeScriptSnippet(this.#ctx.store.session), 'Copied a TypeScript snippet that rebuilds the curve');
+  }
+
+  /** Copies `text` to the clipboard and announces `done`; where the clipboard is refused, shows it to copy by hand. */
+  async #copy(text: string, done: string): Promise<void> {
     try {
       await navigator.clipboard.writeText(text);
-      this.#ctx.announce('Copied a TypeScript snippet that rebuilds the curve');
+      this.#ctx.announce(done);
     } catch {
       const el = this.#el;
       el.snippetNote.textContent = 'The clipboard is not available here: select the text and copy it.';
@@ -196,16 +200,6 @@ export class ImportExport {
       this.#ctx.announce('The progress channel needs at least two keys to export');
       return;
     }
-    const text = toCSSLinear(track, { tolerance: 1e-3 });
-    try {
-      await navigator.clipboard.writeText(text);
-      this.#ctx.announce('Copied the progress channel as a CSS linear() easing');
-    } catch {
-      const el = this.#el;
-      el.snippetNote.textContent = 'The clipboard is not available here: select the text and copy it.';
-      el.snippetText.value = text;
-      el.snippetDialog.showModal();
-      el.snippetText.select();
-    }
+    await this.#copy(toCSSLinear(track, { tolerance: 1e-3 }), 'Copied the progress channel as a CSS linear() easing');
   }
 }

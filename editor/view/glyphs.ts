@@ -117,7 +117,10 @@ export function pill(
   return w;
 }
 
-/** Text with a halo in the background colour, so it stays legible over lines. */
+/**
+ * Text with a halo in the background colour (an outline `halo` CSS pixels wide under the fill), so it stays legible
+ * over lines: every outlined label of the canvas (segment labels, the probe's caption, the length, the dots).
+ */
 export function haloText(
   ctx: CanvasRenderingContext2D,
   text: string,
@@ -127,11 +130,12 @@ export function haloText(
   pal: Palette,
   font: string,
   align: CanvasTextAlign = 'center',
+  halo = 4,
 ): void {
   ctx.font = font;
   ctx.textAlign = align;
   ctx.textBaseline = 'middle';
-  ctx.lineWidth = 4;
+  ctx.lineWidth = halo;
   ctx.strokeStyle = pal.background;
   ctx.strokeText(text, x, y);
   ctx.fillStyle = color;

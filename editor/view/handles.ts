@@ -1,15 +1,15 @@
 /**
  * Where the tangent handles of the spline are, in world coordinates: the out handle of knot i is the Bézier control
- * point B1 of segment i (P_i + h_i·out_i/3), the in handle is B2 of segment i − 1 (P_i − h_{i−1}·in_i/3). Which
+ * point B1 of segment i (P_i + h_i·out_i/3), the in handle is B2 of segment i − 1 (P_i − h_{i−1}·in_i/3), read from
+ * the library's conversion (`beziers.ts`); `model/handle-tips.ts` turns a dragged tip back into a tangent. Which
  * handles are shown: all with the control-polygon overlay, otherwise those of the selected knot and the facing
  * handles of its neighbours.
  * @module
  */
 import type { HermiteSpline } from 'hermite';
+import type { Side } from '../model/handle-tips.ts';
 import type { Selection } from '../model/types.ts';
 import { beziers } from './beziers.ts';
-
-export type Side = 'in' | 'out';
 
 /** A handle tip, world coordinates, or null where the knot has no such handle (the ends of an open spline). */
 export function handleTip(spline: HermiteSpline, i: number, side: Side): [number, number] | null {

@@ -7,6 +7,7 @@
  */
 import type { HermiteSpline } from 'hermite';
 import { beziers } from './beziers.ts';
+import { haloText } from './glyphs.ts';
 import type { Palette } from './palette.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
 
@@ -324,13 +325,7 @@ export function drawTicks(
   for (const [x, y, text] of labels) ctx.fillText(text, x, y);
   const end = spline.pointAtLength(total, p, accuracy); // the end point, exactly (the memoized table's accuracy)
   const e = worldXYToScreen(view, end[0]!, end[1]!);
-  ctx.font = `600 11px ${pal.font}`;
-  ctx.textAlign = 'left';
-  ctx.lineWidth = 4;
-  ctx.strokeStyle = pal.background;
-  const text = `s = ${formatLength(total)}`;
-  ctx.strokeText(text, e.x + 10, e.y - 12);
-  ctx.fillText(text, e.x + 10, e.y - 12);
+  haloText(ctx, `s = ${formatLength(total)}`, e.x + 10, e.y - 12, pal.ticks, pal, `600 11px ${pal.font}`, 'left');
 }
 
 export function formatLength(s: number): string {
@@ -367,13 +362,7 @@ export function drawDots(
     ctx.lineWidth = 2;
     ctx.strokeStyle = pal.background;
     ctx.stroke();
-    ctx.font = `600 11px ${pal.font}`;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.lineWidth = 3.5;
-    ctx.strokeText(label, s.x, s.y + dy);
-    ctx.fillStyle = color;
-    ctx.fillText(label, s.x, s.y + dy);
+    haloText(ctx, label, s.x, s.y + dy, color, pal, `600 11px ${pal.font}`, 'center', 3.5);
   };
   dot(b[0]!, b[1]!, pal.dotParametric, 'u', 16);
   dot(a[0]!, a[1]!, pal.dotConstant, 's', -16);

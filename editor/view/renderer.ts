@@ -8,7 +8,8 @@ import { built, builtSegment } from '../model/build.ts';
 import { newKnot } from '../model/commands.ts';
 import type { Store } from '../model/store.ts';
 import type { ViewModel } from '../model/types.ts';
-import { handle, KNOT_RADIUS, TIP_RADIUS } from './glyphs.ts';
+import { beziers } from './beziers.ts';
+import { haloText, handle, KNOT_RADIUS, TIP_RADIUS } from './glyphs.ts';
 import { handleTip } from './handles.ts';
 import { Layer, observeSize } from './layer.ts';
 import { drawDots } from './overlays.ts';
@@ -221,14 +222,7 @@ export class Renderer {
       ctx.arc(s.x, s.y, 2, 0, 2 * Math.PI);
       ctx.fillStyle = pal.selection;
       ctx.fill();
-      ctx.font = `600 11px ${pal.font}`;
-      ctx.textAlign = 'left';
-      ctx.textBaseline = 'middle';
-      ctx.lineWidth = 4;
-      ctx.strokeStyle = pal.background;
-      ctx.strokeText(t.probe.caption, s.x + 12, s.y - 14);
-      ctx.fillStyle = pal.selection;
-      ctx.fillText(t.probe.caption, s.x + 12, s.y - 14);
+      haloText(ctx, t.probe.caption, s.x + 12, s.y - 14, pal.selection, pal, `600 11px ${pal.font}`, 'left');
     }
     if (session.overlays.dots && curve) drawDots(ctx, view, curve, performance.now(), pal);
   }
@@ -245,10 +239,9 @@ export class Renderer {
       model.knots.length <= PREVIEW_KNOTS ? built({ ...model, knots: [...model.knots, newKnot(to[0], to[1])] }) : null;
     const spline = b?.spline;
     if (spline && !b.closed) {
-      const bz = new Float64Array(8);
+      const bz = beziers(spline);
       for (let i = Math.max(0, spline.segmentCount - 2); i < spline.segmentCount; i++) {
-        spline.segmentBezier(i, bz);
-        const p = [0, 1, 2, 3].map((j) => worldXYToScreen(view, bz[2 * j]!, bz[2 * j + 1]!));
+        const p = [0, 1, 2, 3].map((j) => worldXYToScreen(view, bz[8 * i + 2 * j]!, bz[8 * i + 2 * j + 1]!));
         ctx.moveTo(p[0]!.x, p[0]!.y);
         ctx.bezierCurveTo(p[1]!.x, p[1]!.y, p[2]!.x, p[2]!.y, p[3]!.x, p[3]!.y);
       }

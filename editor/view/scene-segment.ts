@@ -4,6 +4,7 @@
  * @module
  */
 import { builtSegment } from '../model/build.ts';
+import { arrowTip } from '../model/handle-tips.ts';
 import type { SegmentModel, Session } from '../model/types.ts';
 import { arrow, haloText, KNOT_RADIUS, knotPath } from './glyphs.ts';
 import { drawGrid } from './grid.ts';
@@ -15,12 +16,11 @@ export type SegmentControl = 'p0' | 'p1' | 'r0' | 'r1' | 'b1' | 'b2';
 
 /** World positions of the draggable controls; B1 and B2 only when the Bézier points are shown (or `all`). */
 export function segmentControls(s: SegmentModel, all = false): Partial<Record<SegmentControl, [number, number]>> {
-  const k = s.handleScale;
   const out: Partial<Record<SegmentControl, [number, number]>> = {
     p0: [s.p0[0], s.p0[1]],
     p1: [s.p1[0], s.p1[1]],
-    r0: [s.p0[0] + k * s.r0[0], s.p0[1] + k * s.r0[1]],
-    r1: [s.p1[0] + k * s.r1[0], s.p1[1] + k * s.r1[1]],
+    r0: [...arrowTip(s.p0, s.r0, s.handleScale)],
+    r1: [...arrowTip(s.p1, s.r1, s.handleScale)],
   };
   if (s.basis === 'bezier' || all) {
     const b = builtSegment(s).segment.toBezier();
@@ -60,12 +60,11 @@ export function drawSegmentScene(
   if (ov.comb) drawComb(ctx, view, spline, [0], pal);
   if (ov.ticks) drawTicks(ctx, view, spline, pal);
 
-  const k = s.handleScale;
   const w = s.weight;
   const p0 = sc(s.p0[0], s.p0[1]);
   const p1 = sc(s.p1[0], s.p1[1]);
-  const r0 = sc(s.p0[0] + k * s.r0[0], s.p0[1] + k * s.r0[1]);
-  const r1 = sc(s.p1[0] + k * s.r1[0], s.p1[1] + k * s.r1[1]);
+  const r0 = sc(...arrowTip(s.p0, s.r0, s.handleScale));
+  const r1 = sc(...arrowTip(s.p1, s.r1, s.handleScale));
   if (w !== 1) {
     arrow(ctx, p0.x, p0.y, p0.x + w * (r0.x - p0.x), p0.y + w * (r0.y - p0.y), pal.curveGhost, 1.5, true);
     arrow(ctx, p1.x, p1.y, p1.x + w * (r1.x - p1.x), p1.y + w * (r1.y - p1.y), pal.curveGhost, 1.5, true);
