@@ -9,7 +9,6 @@ import { serialize, sessionFromJSON } from '../editor/model/document.ts';
 import { exampleSession } from '../editor/model/example.ts';
 import { previewPose } from '../editor/model/preview.ts';
 import {
-  addKey,
   buildTrack,
   DEFAULT_ANIMATION,
   easingTrack,
@@ -17,14 +16,10 @@ import {
   keyHandles,
   keySelection,
   makeKey,
-  moveKeys,
-  removeKeys,
   resolvedSlopes,
-  setKeyHandle,
-  setKeysMode,
-  setWrap,
   trackValue,
 } from '../editor/model/track.ts';
+import { addKey, moveKeys, removeKeys, setKeyHandle, setKeysMode, setWrap } from '../editor/model/track-commands.ts';
 import { type Animation, type Content, KEY_INTERPS, KEY_MODES, type TrackKey } from '../editor/model/types.ts';
 import { frameKeys, pan, toScreen, toWorld, zoomAbout } from '../editor/panels/graph-window.ts';
 import { type Rng, rng, SEED } from '../test/support/rng.ts';

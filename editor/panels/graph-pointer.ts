@@ -4,7 +4,8 @@
  * about the pointer and a double-click adds a key.
  * @module
  */
-import { addKey, keyHandles } from '../model/track.ts';
+import { keyHandles } from '../model/track.ts';
+import { addKey } from '../model/track-commands.ts';
 import { RULER } from './graph-draw.ts';
 import { CLICK, type GraphGesture, type GraphHost, keysOf, selectedOf, selectKeys } from './graph-gesture.ts';
 import { boxSelect } from './graph-gestures/box.ts';

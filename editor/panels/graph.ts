@@ -14,10 +14,12 @@ import {
   CHANNEL_REST,
   CHANNEL_UNITS,
   keySelection,
-  moveKeys,
-  removeKeys,
   resolvedSlopes,
   selectedKeys,
+} from '../model/track.ts';
+import {
+  moveKeys,
+  removeKeys,
   setAlign,
   setKeyAt,
   setKeysInterp,
@@ -25,7 +27,7 @@ import {
   setKeysValue,
   setKeyWeights,
   setWrap,
-} from '../model/track.ts';
+} from '../model/track-commands.ts';
 import {
   CHANNELS,
   type Channel,

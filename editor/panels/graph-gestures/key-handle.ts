@@ -3,7 +3,7 @@
  * breaks the tangents. One drag is one undo step.
  * @module
  */
-import { setKeyHandle } from '../../model/track.ts';
+import { setKeyHandle } from '../../model/track-commands.ts';
 import type { GraphGesture, GraphHost } from '../graph-gesture.ts';
 import { keysOf } from '../graph-gesture.ts';
 import { toWorld } from '../graph-window.ts';

@@ -4,7 +4,7 @@
  * keys selects it alone. One drag is one undo step.
  * @module
  */
-import { moveKeys } from '../../model/track.ts';
+import { moveKeys } from '../../model/track-commands.ts';
 import { FPS, type GraphGesture, type GraphHost, keysOf, selectedOf, selectKeys } from '../graph-gesture.ts';
 
 /** Drags the selection, taken at key `grabbed` with the pointer at (x, y). */
