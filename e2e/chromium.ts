@@ -30,7 +30,7 @@ export function launchChromium(): Promise<Browser> {
 }
 
 /** The repository's Vite config (root `editor/`, alias `hermite` → `src/index.ts`). */
-const CONFIG_FILE = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
+export const CONFIG_FILE = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
 
 /** A built and served editor app. */
 export interface App {

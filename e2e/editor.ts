@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import type { HermiteDocumentJSON } from 'hermite';
 import { HermiteSpline } from 'hermite';
 import type { Browser, BrowserContext, BrowserContextOptions, Page } from 'playwright-core';
-import { expect } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
 import { type App, launchChromium, startApp } from './chromium.ts';
 
 /** Screenshots go to the repository's artifacts/ folder, whatever the working directory. */
@@ -41,6 +41,36 @@ export async function startHarness(): Promise<Harness> {
       await browser.close();
       await app.close();
     },
+  };
+}
+
+/**
+ * The harness of one test file: started before its tests (`beforeAll`) and closed after them (`afterAll`). The
+ * returned object stands for the harness once it has started.
+ */
+export function useHarness(): Harness {
+  let current: Harness | undefined;
+  beforeAll(async () => {
+    current = await startHarness();
+  });
+  afterAll(async () => {
+    await current?.close();
+  });
+  const started = (): Harness => {
+    if (!current) throw new Error('the harness starts in beforeAll: use it inside a test');
+    return current;
+  };
+  return {
+    get app() {
+      return started().app;
+    },
+    get browser() {
+      return started().browser;
+    },
+    get shared() {
+      return started().shared;
+    },
+    close: () => started().close(),
   };
 }
 

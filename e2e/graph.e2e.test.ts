@@ -6,19 +6,13 @@
  */
 import { type HermiteDocumentJSON, importGLTF } from 'hermite';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import { readAnimation } from '../editor/model/animation-meta.ts';
 import { buildTrack, easingTrack, keyHandles } from '../editor/model/track.ts';
 import type { Animation, Channel } from '../editor/model/types.ts';
-import { drag, expectNoProblems, type Harness, openEditor, shot, snapshot, startHarness, waitSaved } from './editor.ts';
+import { drag, expectNoProblems, openEditor, shot, snapshot, useHarness, waitSaved } from './editor.ts';
 
-let h: Harness;
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 /** The animation of a snapshot (document meta `anim`, maybe continued in `anim.1`, …). */
 function animationOf(doc: HermiteDocumentJSON): Animation {

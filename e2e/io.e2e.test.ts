@@ -6,29 +6,22 @@
 import { readFile } from 'node:fs/promises';
 import { fromSVGPath, HermiteSpline, parseDocument } from 'hermite';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import {
   drag,
   drawnPath,
   expectNoProblems,
-  type Harness,
   openEditor,
   shot,
   snapshot,
   splineOf,
-  startHarness,
   toClient,
+  useHarness,
   waitReady,
   waitSaved,
 } from './editor.ts';
 
-let h: Harness;
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 function libraryMessage(f: () => unknown): string {
   try {

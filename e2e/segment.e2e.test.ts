@@ -3,30 +3,23 @@
  * cursor, and the Hermite ⇄ Bézier switch — each checked against what the library predicts.
  */
 import { BEZIER, blend, HERMITE, HermiteSegment, HermiteSpline } from 'hermite';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import {
   canvasHash,
   drag,
   drawnPath,
   expectNoProblems,
-  type Harness,
   metaOf,
   openEditor,
   shot,
   snapshot,
   splineOf,
-  startHarness,
   toClient,
   toWorld,
+  useHarness,
 } from './editor.ts';
 
-let h: Harness;
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 type V = [number, number];
 

@@ -3,14 +3,13 @@
  * undo and redo, a keyboard-only edit, and touch and pen drags through the DevTools protocol.
  */
 import type { HermiteSpline } from 'hermite';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import { SHORTCUTS } from '../editor/interact/keyboard.ts';
 import { GRAPH_SHORTCUTS } from '../editor/panels/graph-keys.ts';
 import {
   drag,
   drawnPath,
   expectNoProblems,
-  type Harness,
   knotClient,
   metaOf,
   openEditor,
@@ -18,18 +17,12 @@ import {
   shot,
   snapshot,
   splineOf,
-  startHarness,
   toClient,
   toWorld,
+  useHarness,
 } from './editor.ts';
 
-let h: Harness;
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 const knotPoints = (s: HermiteSpline) => Array.from({ length: s.pointCount }, (_, i) => Array.from(s.knotPoint(i)));
 const segments = (s: HermiteSpline) => Array.from({ length: s.segmentCount }, (_, i) => Array.from(s.segmentBezier(i)));

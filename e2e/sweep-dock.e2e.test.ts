@@ -2,33 +2,26 @@
  * The 3D dock in Chromium: the sweep panel loads only when the dock opens, sweeps the spline, rebuilds when a knot's
  * height changes in the inspector (one undo step), and the height round-trips through the saved document.
  */
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import {
   type EditorPage,
   expectNoProblems,
-  type Harness,
   knotClient,
   metaOf,
   openEditor,
   shot,
   snapshot,
-  startHarness,
+  useHarness,
   waitReady,
   waitSaved,
 } from './editor.ts';
 
-let h: Harness;
+const h = useHarness();
 
 /** The editor's problems, less Chromium's GPU performance notes (reading WebGL pixels for screenshots stalls). */
 function expectClean(ep: EditorPage): void {
   expectNoProblems({ ...ep, problems: ep.problems.filter((p) => !p.includes('GL Driver Message')) });
 }
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
 
 test('the 3D dock sweeps the spline and follows the knot heights', async () => {
   const ep = await openEditor(h);

@@ -6,25 +6,13 @@
  */
 import { mkdir, readFile } from 'node:fs/promises';
 import type { AddressInfo } from 'node:net';
-import { fileURLToPath } from 'node:url';
 import { parseGLB, parseOBJ } from 'hermite';
-import { type Browser, chromium, type Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { createServer, type ViteDevServer } from 'vite';
 import { afterAll, beforeAll, expect, test } from 'vitest';
+import { CONFIG_FILE, launchChromium } from './chromium.ts';
+import { ARTIFACTS } from './editor.ts';
 
-const ARTIFACTS = fileURLToPath(new URL('../artifacts/', import.meta.url));
-const CONFIG_FILE = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
-/** Same binary and flags as e2e/chromium.ts (kept local: that file is being reworked). Never `--user-data-dir`. */
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-const ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 /** SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels") come from the driver, not from the page. */
 const DRIVER_NOTE = /GL Driver Message/;
 
@@ -43,7 +31,7 @@ beforeAll(async () => {
   const address = server.httpServer?.address() as AddressInfo | null | undefined;
   if (!address) throw new Error('the dev server has no address');
   base = `http://127.0.0.1:${address.port}/`;
-  browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
+  browser = await launchChromium();
 });
 
 afterAll(async () => {

@@ -2,32 +2,25 @@
  * The view in Chromium: a crisp HiDPI canvas that follows the window, wheel zoom about the pointer, panning, Ctrl-drag
  * grid snapping, framing, and every overlay toggled in both modes (it also takes the README's screenshot).
  */
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import { gridStep } from '../editor/view/grid.ts';
 import {
   ARTIFACTS,
   canvasHash,
   drag,
   expectNoProblems,
-  type Harness,
   knotClient,
   openEditor,
   POINTER,
   shot,
   snapshot,
   splineOf,
-  startHarness,
   toClient,
   toWorld,
+  useHarness,
 } from './editor.ts';
 
-let h: Harness;
-beforeAll(async () => {
-  h = await startHarness();
-});
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 test('a crisp HiDPI canvas that follows the window; zoom, pan, Ctrl-snap, F frames all; O closes', async () => {
   const ep = await openEditor(h, { deviceScaleFactor: 2 });
