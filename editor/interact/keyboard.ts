@@ -5,6 +5,7 @@
  * @module
  */
 
+import type { KnotMode } from '../model/types.ts';
 import type { Actions } from './actions.ts';
 import type { EditorContext } from './context.ts';
 import { isEditable } from './focus.ts';
@@ -34,6 +35,14 @@ export const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['Ctrl + V', 'Paste a JSON document or SVG path data'],
   ['?', 'Show these shortcuts'],
 ];
+
+/** The letters that set the selected knot's mode (A, B, G, C). */
+const KNOT_MODE_KEYS: ReadonlyMap<string, KnotMode> = new Map([
+  ['a', 'auto'],
+  ['b', 'G0'],
+  ['g', 'G1'],
+  ['c', 'C1'],
+]);
 
 export interface KeyboardHooks {
   openFile(): void;
@@ -70,7 +79,15 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
     }
     if (!onCanvas && active instanceof HTMLButtonElement && (key === 'Enter' || key === ' ')) return;
     const spline = ctx.store.mode === 'spline';
-    switch (key) {
+    // Letters act the same with Shift (and Caps Lock).
+    const name = key.length === 1 ? key.toLowerCase() : key;
+    const knotMode = KNOT_MODE_KEYS.get(name);
+    if (knotMode) {
+      if (spline) actions.setKnotMode(knotMode);
+      e.preventDefault();
+      return;
+    }
+    switch (name) {
       case 'Tab':
         if (active !== ctx.canvas) return;
         if (!actions.cycle(e.shiftKey)) return; // leave the canvas
@@ -103,7 +120,6 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
         else ctx.store.select(null);
         break;
       case 'f':
-      case 'F':
       case 'Home':
         actions.frameAll();
         break;
@@ -116,37 +132,17 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
         actions.zoomBy(0.8);
         break;
       case 'v':
-      case 'V':
         ctx.setTool('select');
         break;
       case 'p':
-      case 'P':
         if (!spline) actions.setMode('spline');
         ctx.setTool('pen');
         break;
       case 'm':
-      case 'M':
         actions.setMode(spline ? 'segment' : ctx.store.mode === 'segment' ? 'graph' : 'spline');
         break;
       case 'o':
-      case 'O':
         if (spline) actions.toggleClosed();
-        break;
-      case 'a':
-      case 'A':
-        if (spline) actions.setKnotMode('auto');
-        break;
-      case 'b':
-      case 'B':
-        if (spline) actions.setKnotMode('G0');
-        break;
-      case 'g':
-      case 'G':
-        if (spline) actions.setKnotMode('G1');
-        break;
-      case 'c':
-      case 'C':
-        if (spline) actions.setKnotMode('C1');
         break;
       case '?':
         hooks.showHelp();
