@@ -120,17 +120,30 @@ export function built(model: SplineModel): Built {
   return b;
 }
 
-/** The segment-local tangents of knot i as the built spline has them: inR = h_in·in_i, outR = h_out·out_i. */
-export function currentR(model: SplineModel, i: number): { inR: Vec; outR: Vec } {
-  const b = built(model);
-  const n = model.knots.length;
-  if (!b.spline) return { inR: [0, 0], outR: [0, 0] };
-  const [hIn, hOut] = spacing(b.knots, n, b.closed, i);
-  const inT = b.spline.inTangent(i);
-  const outT = b.spline.outTangent(i);
+/**
+ * The segment-local tangents of knot i of `spline` (its knots u, `count` points): inR = h_in·in_i,
+ * outR = h_out·out_i (TechNote eq. [4]); an end knot of an open spline takes the spacing of its one side for both.
+ */
+export function knotR(
+  spline: HermiteSpline,
+  knots: ArrayLike<number>,
+  count: number,
+  closed: boolean,
+  i: number,
+): { inR: Vec; outR: Vec } {
+  const [hIn, hOut] = spacing(knots, count, closed, i);
+  const inT = spline.inTangent(i);
+  const outT = spline.outTangent(i);
   const hi = hIn ?? hOut!;
   const ho = hOut ?? hIn!;
   return { inR: [hi * inT[0]!, hi * inT[1]!], outR: [ho * outT[0]!, ho * outT[1]!] };
+}
+
+/** The segment-local tangents of knot i as the built spline has them ({@link knotR}); zero without a spline. */
+export function currentR(model: SplineModel, i: number): { inR: Vec; outR: Vec } {
+  const b = built(model);
+  if (!b.spline) return { inR: [0, 0], outR: [0, 0] };
+  return knotR(b.spline, b.knots, model.knots.length, b.closed, i);
 }
 
 const segmentCache = new WeakMap<SegmentModel, { segment: HermiteSegment; spline: HermiteSpline }>();

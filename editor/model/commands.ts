@@ -4,7 +4,7 @@
  * @module
  */
 import type { HermiteSpline, TangentMethod } from 'hermite';
-import { built, currentR, spacing } from './build.ts';
+import { built, currentR, knotR, spacing } from './build.ts';
 import { tangentOfHandle } from './handle-tips.ts';
 import type { Content, Knot, KnotMode, SegmentBasis, SegmentModel, Selection, SplineModel, Vec } from './types.ts';
 
@@ -55,10 +55,7 @@ function toManual(model: SplineModel, i: number, mode: Exclude<KnotMode, 'auto'>
   const isJoin = b.spline !== null && (b.closed || (i > 0 && i < n - 1));
   if (mode === 'G0' || !isJoin) return { ...k, mode, ...currentR(model, i) };
   const enforced: HermiteSpline = b.spline!.withContinuity(i, mode);
-  const [hIn, hOut] = spacing(b.knots, n, b.closed, i);
-  const t0 = enforced.inTangent(i);
-  const t1 = enforced.outTangent(i);
-  return { ...k, mode, inR: [hIn! * t0[0]!, hIn! * t0[1]!], outR: [hOut! * t1[0]!, hOut! * t1[1]!] };
+  return { ...k, mode, ...knotR(enforced, b.knots, n, b.closed, i) };
 }
 
 /**
@@ -154,19 +151,10 @@ export function insertKnotAt(c: Content, u: number): Edit | null {
   const z = zA + ((u - uA) / (uB - uA)) * (zB - zA);
   const knots: Knot[] = [...model.knots.slice(0, j), newKnot(p[0]!, p[1]!, z), ...model.knots.slice(j)];
   const near = new Set([j - 1, j, (j + 1) % n2]);
+  const knots2 = s2.knots;
   for (const idx of near) {
-    const [hIn, hOut] = spacing(s2.knots, n2, b.closed, idx);
-    const tIn = s2.inTangent(idx);
-    const tOut = s2.outTangent(idx);
-    const hi = hIn ?? hOut!;
-    const ho = hOut ?? hIn!;
     const k = knots[idx]!;
-    knots[idx] = {
-      ...k,
-      mode: k.mode === 'G0' ? 'G0' : 'G1',
-      inR: [hi * tIn[0]!, hi * tIn[1]!],
-      outR: [ho * tOut[0]!, ho * tOut[1]!],
-    };
+    knots[idx] = { ...k, mode: k.mode === 'G0' ? 'G0' : 'G1', ...knotR(s2, knots2, n2, b.closed, idx) };
   }
   let next: SplineModel = { ...model, knots };
   if (model.rule !== 'natural') {
