@@ -3,6 +3,7 @@
  * curve by its exact `nearest` point.
  * @module
  */
+import type { HermiteSpline } from 'hermite';
 import { built, builtSegment } from '../model/build.ts';
 import type { Session } from '../model/types.ts';
 import { handleTip, isVisible, visibleHandles } from '../view/handles.ts';
@@ -40,12 +41,7 @@ export function hitTest(
     const bias: Record<string, number> = { p0: 1, p1: 1, r0: 0.5, r1: 0.5 };
     for (const [kind, at] of Object.entries(controls)) consider(at[0], at[1], { kind } as Target, bias[kind] ?? 0);
     if (best) return best;
-    const { spline } = builtSegment(s);
-    const w = screenToWorld(view, p);
-    const near = spline.nearest([w.x, w.y]);
-    return near.distance * view.scale <= curveRadius
-      ? { kind: 'curve', u: near.u, x: near.point[0]!, y: near.point[1]! }
-      : null;
+    return curveHit(builtSegment(s).spline, view, p, curveRadius);
   }
   const model = session.content.doc.spline;
   const spline = built(model).spline;
@@ -63,9 +59,14 @@ export function hitTest(
     consider(k.x, k.y, { kind: 'knot', index: i }, 1);
   });
   if (best || !spline) return best;
+  return curveHit(spline, view, p, curveRadius);
+}
+
+/** The curve's exact nearest point to `p` when it is within `radius` CSS pixels. */
+function curveHit(spline: HermiteSpline, view: Viewport, p: ScreenPoint, radius: number): Target | null {
   const w = screenToWorld(view, p);
   const near = spline.nearest([w.x, w.y]);
-  return near.distance * view.scale <= curveRadius
+  return near.distance * view.scale <= radius
     ? { kind: 'curve', u: near.u, x: near.point[0]!, y: near.point[1]! }
     : null;
 }

@@ -15,11 +15,10 @@ import type { CanvasGesture } from './gesture.ts';
 import { dragHandle } from './gestures/handle.ts';
 import { dragKnot } from './gestures/knot.ts';
 import { pan } from './gestures/pan.ts';
-import { penKnot } from './gestures/pen.ts';
+import { penKnot, penTarget } from './gestures/pen.ts';
 import { dragSegmentControl } from './gestures/segment.ts';
 import { COARSE_RADIUS, FINE_RADIUS, hitTest } from './hit.ts';
 import { probeSegment } from './probe.ts';
-import { constrain } from './snap.ts';
 
 /** A double click or tap: two presses within this time and distance. */
 const DOUBLE_MS = 400;
@@ -209,10 +208,8 @@ export class PointerController {
           ? { x: hit.x, y: hit.y, t: hit.u, caption: `u = ${hit.u.toFixed(3)} · double-click adds a knot` }
           : null;
       if (ctx.tool === 'pen' && !hit) {
-        const last = session.content.doc.spline.knots.at(-1);
-        const w = this.#world(p);
-        const at = constrain(w, last ? [last.x, last.y] : null, { shift: e.shiftKey, ctrl: e.ctrlKey }, view.scale);
-        t.pen = { from: last ? [last.x, last.y] : null, to: [at[0], at[1]] };
+        const { at, from } = penTarget(ctx, this.#world(p), { shift: e.shiftKey, ctrl: e.ctrlKey });
+        t.pen = { from: from && [from[0], from[1]], to: [at[0], at[1]] };
       } else t.pen = null;
     }
     this.#cursor(null, t.hover, t.probe !== null);

@@ -46,6 +46,11 @@ function interpolate(model: SplineModel, closed: boolean, alpha: number): Hermit
   return HermiteSpline.interpolate(points, options);
 }
 
+/** Whether knot i of n joins two segments of the built spline: any knot of a closed one, an inner one of an open. */
+export function isJoin(b: Built, i: number, n: number): boolean {
+  return b.spline !== null && (b.closed || (i > 0 && i < n - 1));
+}
+
 /** Knot spacing on either side of knot i: h_in = u_i − u_{i−1}, h_out = u_{i+1} − u_i; null where there is none. */
 export function spacing(
   knots: ArrayLike<number>,

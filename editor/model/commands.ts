@@ -4,7 +4,7 @@
  * @module
  */
 import type { HermiteSpline, TangentMethod } from 'hermite';
-import { built, currentR, knotR, spacing } from './build.ts';
+import { built, currentR, isJoin, knotR, spacing } from './build.ts';
 import { tangentOfHandle } from './handle-tips.ts';
 import type { Content, Knot, KnotMode, SegmentBasis, SegmentModel, Selection, SplineModel, Vec } from './types.ts';
 
@@ -52,8 +52,7 @@ function toManual(model: SplineModel, i: number, mode: Exclude<KnotMode, 'auto'>
   const k = model.knots[i]!;
   const b = built(model);
   const n = model.knots.length;
-  const isJoin = b.spline !== null && (b.closed || (i > 0 && i < n - 1));
-  if (mode === 'G0' || !isJoin) return { ...k, mode, ...currentR(model, i) };
+  if (mode === 'G0' || !isJoin(b, i, n)) return { ...k, mode, ...currentR(model, i) };
   const enforced: HermiteSpline = b.spline!.withContinuity(i, mode);
   return { ...k, mode, ...knotR(enforced, b.knots, n, b.closed, i) };
 }

@@ -1,9 +1,10 @@
 /**
  * Tangent R ⇄ the on-screen tip of its handle, world coordinates, for both modes.
  * - The Bézier handle (Spline mode's knot handles, Segment mode's B1 and B2): the out handle of P with the
- *   segment-local tangent R is B1 = P + w·R/3, the in handle B2 = P − w·R/3 (TechNote eq. [6] with the tangent weight
- *   w, `formulas.md F2`). The forward direction is the library's (`hermiteToBezier`, `segmentBezier`, `toBezier`);
- *   {@link tangentOfHandle} is its inverse. Spline mode has w = 1, so a handle does not depend on the knot spacing.
+ *   segment-local tangent R is B1 = P + w·R/3, the in handle B2 = P − w·R/3 (TechNote eq. [6] with the tangent
+ *   weight w, `docs/formulas.md F2`). The forward direction is the library's (`hermiteToBezier`, `segmentBezier`,
+ *   `toBezier`); {@link tangentOfHandle} is its inverse. Spline mode has w = 1, so a handle does not depend on the
+ *   knot spacing.
  * - Segment mode's arrows: R drawn from P to P + s·R, s the display scale `SegmentModel.handleScale` (⅓ makes the
  *   arrow tips the Bézier points at w = 1).
  * @module

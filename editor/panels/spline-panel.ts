@@ -6,7 +6,7 @@
 import { TANGENT_METHODS, type TangentMethod } from 'hermite';
 import type { Actions } from '../interact/actions.ts';
 import type { EditorContext } from '../interact/context.ts';
-import { built, RULE_NAMES, spacing } from '../model/build.ts';
+import { built, isJoin, RULE_NAMES, spacing } from '../model/build.ts';
 import {
   moveKnot,
   setAlpha,
@@ -175,8 +175,7 @@ export class SplinePanel {
     if (!k) return;
     setText(el.name, `P${i}${sel?.kind === 'knot' ? '' : ` · ${sel?.kind} handle`}`);
     const n = model.knots.length;
-    const isJoin = b.spline !== null && (b.closed || (i > 0 && i < n - 1));
-    const cls = isJoin ? b.spline!.continuityAt(i) : null;
+    const cls = isJoin(b, i, n) ? b.spline!.continuityAt(i) : null;
     setText(el.cls, cls ? `library: ${cls}` : 'end knot');
     el.cls.className = `chip ${cls ? cls.toLowerCase() : ''}`;
     setRadio(el.mode, 'mode', k.mode);

@@ -4,6 +4,7 @@
  * Frames are coalesced with requestAnimationFrame; the time spent drawing each scene is recorded for the benchmark.
  * @module
  */
+import type { HermiteSpline } from 'hermite';
 import { built, builtSegment } from '../model/build.ts';
 import { newKnot } from '../model/commands.ts';
 import type { Store } from '../model/store.ts';
@@ -104,21 +105,14 @@ export class Renderer {
     const b = emptyBounds();
     if (session.mode === 'segment') {
       const s = session.content.doc.segment;
-      const { spline } = builtSegment(s);
-      const { min, max } = spline.bounds();
-      includePoint(b, min[0]!, min[1]!);
-      includePoint(b, max[0]!, max[1]!);
+      includeCurve(b, builtSegment(s).spline);
       for (const p of Object.values(segmentControls(s, true))) includePoint(b, p[0], p[1]);
       return b;
     }
     const model = session.content.doc.spline;
     for (const k of model.knots) includePoint(b, k.x, k.y);
     const spline = built(model).spline;
-    if (spline) {
-      const { min, max } = spline.bounds();
-      includePoint(b, min[0]!, min[1]!);
-      includePoint(b, max[0]!, max[1]!);
-    }
+    if (spline) includeCurve(b, spline);
     return b;
   }
 
@@ -273,4 +267,11 @@ export class Renderer {
     if (target.kind === 'keys') return null;
     return segmentControls(session.content.doc.segment)[target.kind] ?? null;
   }
+}
+
+/** Grows `b` by the curve's exact bounding box. */
+function includeCurve(b: WorldBounds, spline: HermiteSpline): void {
+  const { min, max } = spline.bounds();
+  includePoint(b, min[0]!, min[1]!);
+  includePoint(b, max[0]!, max[1]!);
 }

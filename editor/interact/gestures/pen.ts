@@ -13,12 +13,22 @@ import { fmt } from '../describe.ts';
 import type { CanvasGesture } from '../gesture.ts';
 import { constrain } from '../snap.ts';
 
+/** Where a press of the pen adds the next knot, and the last knot it continues from (null for the first knot). */
+export function penTarget(
+  ctx: EditorContext,
+  pointer: Vec,
+  keys: { shift: boolean; ctrl: boolean },
+): { at: Vec; from: Vec | null } {
+  const last = ctx.store.content.doc.spline.knots.at(-1);
+  const from: Vec | null = last ? [last.x, last.y] : null;
+  return { at: constrain(pointer, from, keys, ctx.renderer.viewport.scale), from };
+}
+
 /** Adds a knot for the pointer at `pointer` (world) with `keys` held, and returns the gesture that pulls it. */
 export function penKnot(ctx: EditorContext, pointer: Vec, keys: { shift: boolean; ctrl: boolean }): CanvasGesture {
   const { store } = ctx;
   const model = store.content.doc.spline;
-  const last = model.knots.at(-1);
-  const at = constrain(pointer, last ? [last.x, last.y] : null, keys, ctx.renderer.viewport.scale);
+  const { at } = penTarget(ctx, pointer, keys);
   const key = gestureKey('pen');
   store.apply(addKnot(store.content, at), key);
   ctx.penDrawing = true;
