@@ -4,7 +4,8 @@
  * @module
  */
 import type { HermiteSpline, TangentMethod } from 'hermite';
-import { built, currentR, spacing } from './build.ts';
+import { built, currentR, isJoin, knotR, spacing } from './build.ts';
+import { tangentOfHandle } from './handle-tips.ts';
 import type { Content, Knot, KnotMode, SegmentBasis, SegmentModel, Selection, SplineModel, Vec } from './types.ts';
 
 /** The result of a command. */
@@ -51,13 +52,9 @@ function toManual(model: SplineModel, i: number, mode: Exclude<KnotMode, 'auto'>
   const k = model.knots[i]!;
   const b = built(model);
   const n = model.knots.length;
-  const isJoin = b.spline !== null && (b.closed || (i > 0 && i < n - 1));
-  if (mode === 'G0' || !isJoin) return { ...k, mode, ...currentR(model, i) };
+  if (mode === 'G0' || !isJoin(b, i, n)) return { ...k, mode, ...currentR(model, i) };
   const enforced: HermiteSpline = b.spline!.withContinuity(i, mode);
-  const [hIn, hOut] = spacing(b.knots, n, b.closed, i);
-  const t0 = enforced.inTangent(i);
-  const t1 = enforced.outTangent(i);
-  return { ...k, mode, inR: [hIn! * t0[0]!, hIn! * t0[1]!], outR: [hOut! * t1[0]!, hOut! * t1[1]!] };
+  return { ...k, mode, ...knotR(enforced, b.knots, n, b.closed, i) };
 }
 
 /**
@@ -153,19 +150,10 @@ export function insertKnotAt(c: Content, u: number): Edit | null {
   const z = zA + ((u - uA) / (uB - uA)) * (zB - zA);
   const knots: Knot[] = [...model.knots.slice(0, j), newKnot(p[0]!, p[1]!, z), ...model.knots.slice(j)];
   const near = new Set([j - 1, j, (j + 1) % n2]);
+  const knots2 = s2.knots;
   for (const idx of near) {
-    const [hIn, hOut] = spacing(s2.knots, n2, b.closed, idx);
-    const tIn = s2.inTangent(idx);
-    const tOut = s2.outTangent(idx);
-    const hi = hIn ?? hOut!;
-    const ho = hOut ?? hIn!;
     const k = knots[idx]!;
-    knots[idx] = {
-      ...k,
-      mode: k.mode === 'G0' ? 'G0' : 'G1',
-      inR: [hi * tIn[0]!, hi * tIn[1]!],
-      outR: [ho * tOut[0]!, ho * tOut[1]!],
-    };
+    knots[idx] = { ...k, mode: k.mode === 'G0' ? 'G0' : 'G1', ...knotR(s2, knots2, n2, b.closed, idx) };
   }
   let next: SplineModel = { ...model, knots };
   if (model.rule !== 'natural') {
@@ -258,9 +246,8 @@ export function setSegmentVector(c: Content, key: 'p0' | 'p1' | 'r0' | 'r1', v: 
 /** Drags a Bézier control point: B1 = P0 + w·R0/3, B2 = P1 − w·R1/3 (TechNote eq. [6] with the weight). */
 export function setSegmentBezier(c: Content, key: 'b1' | 'b2', b: Vec): Edit | null {
   const s = c.doc.segment;
-  const k = 3 / s.weight;
-  if (key === 'b1') return setSegmentVector(c, 'r0', [k * (b[0] - s.p0[0]), k * (b[1] - s.p0[1])]);
-  return setSegmentVector(c, 'r1', [k * (s.p1[0] - b[0]), k * (s.p1[1] - b[1])]);
+  if (key === 'b1') return setSegmentVector(c, 'r0', tangentOfHandle(s.p0, b, 'out', s.weight));
+  return setSegmentVector(c, 'r1', tangentOfHandle(s.p1, b, 'in', s.weight));
 }
 
 export function setWeight(c: Content, weight: number): Edit | null {

@@ -4,11 +4,13 @@
  * Frames are coalesced with requestAnimationFrame; the time spent drawing each scene is recorded for the benchmark.
  * @module
  */
+import type { HermiteSpline } from 'hermite';
 import { built, builtSegment } from '../model/build.ts';
 import { newKnot } from '../model/commands.ts';
 import type { Store } from '../model/store.ts';
 import type { ViewModel } from '../model/types.ts';
-import { handle, KNOT_RADIUS, TIP_RADIUS } from './glyphs.ts';
+import { beziers } from './beziers.ts';
+import { haloText, handle, KNOT_RADIUS, TIP_RADIUS } from './glyphs.ts';
 import { handleTip } from './handles.ts';
 import { Layer, observeSize } from './layer.ts';
 import { drawDots } from './overlays.ts';
@@ -103,21 +105,14 @@ export class Renderer {
     const b = emptyBounds();
     if (session.mode === 'segment') {
       const s = session.content.doc.segment;
-      const { spline } = builtSegment(s);
-      const { min, max } = spline.bounds();
-      includePoint(b, min[0]!, min[1]!);
-      includePoint(b, max[0]!, max[1]!);
+      includeCurve(b, builtSegment(s).spline);
       for (const p of Object.values(segmentControls(s, true))) includePoint(b, p[0], p[1]);
       return b;
     }
     const model = session.content.doc.spline;
     for (const k of model.knots) includePoint(b, k.x, k.y);
     const spline = built(model).spline;
-    if (spline) {
-      const { min, max } = spline.bounds();
-      includePoint(b, min[0]!, min[1]!);
-      includePoint(b, max[0]!, max[1]!);
-    }
+    if (spline) includeCurve(b, spline);
     return b;
   }
 
@@ -221,14 +216,7 @@ export class Renderer {
       ctx.arc(s.x, s.y, 2, 0, 2 * Math.PI);
       ctx.fillStyle = pal.selection;
       ctx.fill();
-      ctx.font = `600 11px ${pal.font}`;
-      ctx.textAlign = 'left';
-      ctx.textBaseline = 'middle';
-      ctx.lineWidth = 4;
-      ctx.strokeStyle = pal.background;
-      ctx.strokeText(t.probe.caption, s.x + 12, s.y - 14);
-      ctx.fillStyle = pal.selection;
-      ctx.fillText(t.probe.caption, s.x + 12, s.y - 14);
+      haloText(ctx, t.probe.caption, s.x + 12, s.y - 14, pal.selection, pal, `600 11px ${pal.font}`, 'left');
     }
     if (session.overlays.dots && curve) drawDots(ctx, view, curve, performance.now(), pal);
   }
@@ -245,10 +233,9 @@ export class Renderer {
       model.knots.length <= PREVIEW_KNOTS ? built({ ...model, knots: [...model.knots, newKnot(to[0], to[1])] }) : null;
     const spline = b?.spline;
     if (spline && !b.closed) {
-      const bz = new Float64Array(8);
+      const bz = beziers(spline);
       for (let i = Math.max(0, spline.segmentCount - 2); i < spline.segmentCount; i++) {
-        spline.segmentBezier(i, bz);
-        const p = [0, 1, 2, 3].map((j) => worldXYToScreen(view, bz[2 * j]!, bz[2 * j + 1]!));
+        const p = [0, 1, 2, 3].map((j) => worldXYToScreen(view, bz[8 * i + 2 * j]!, bz[8 * i + 2 * j + 1]!));
         ctx.moveTo(p[0]!.x, p[0]!.y);
         ctx.bezierCurveTo(p[1]!.x, p[1]!.y, p[2]!.x, p[2]!.y, p[3]!.x, p[3]!.y);
       }
@@ -280,4 +267,11 @@ export class Renderer {
     if (target.kind === 'keys') return null;
     return segmentControls(session.content.doc.segment)[target.kind] ?? null;
   }
+}
+
+/** Grows `b` by the curve's exact bounding box. */
+function includeCurve(b: WorldBounds, spline: HermiteSpline): void {
+  const { min, max } = spline.bounds();
+  includePoint(b, min[0]!, min[1]!);
+  includePoint(b, max[0]!, max[1]!);
 }
