@@ -6,11 +6,7 @@
 import { DEFAULT_ACCURACY } from '../base/constants.ts';
 import { arrayLike, describe, finiteEntries } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
-import { arcLengthTable, checkAccuracy, PARTIAL_SHARE, SOLVE_SHARE, TABLE_SHARE } from './arc-length.ts';
-import { Cursor, solveLength } from './arc-length-solve.ts';
-
-/** This module's cursor (the batch never nests with itself). */
-const cursor = new Cursor();
+import { beginLengthWalk, checkAccuracy } from './arc-length.ts';
 
 /**
  * The spline parameters u_j at the arc lengths s_j = lengths[j] from u_0, written to `out[j]`: for each j, u_j with
@@ -18,10 +14,10 @@ const cursor = new Cursor();
  *
  * Targets are clamped to [0, L] as `parameterAtLength` clamps them: s_j ≤ 0 gives u_0 and s_j ≥ L gives u_N, both
  * exactly. Inside, the segment is the last one whose start (the memoized table entry) is ≤ s_j, as
- * `parameterAtLength` chooses it, so a target at a knot's table entry gives that knot's u exactly; then safeguarded
- * Newton with the exact derivative |dP/dt|, warm-started from the previous target's t in the same segment (the
- * increments integrated adaptively from there, as in `sampleByLength`). Because the targets are non-decreasing the
- * walk over the table and the segments is one monotone pass: O(count + segments) with no allocation per target,
+ * `parameterAtLength` chooses it (the same walk, `arc-length-walk.ts`), so a target at a knot's table entry gives that
+ * knot's u exactly; then safeguarded Newton with the exact derivative |dP/dt|, warm-started from the previous
+ * target's t in the same segment (the increments integrated adaptively from there, as in `sampleByLength`). Because
+ * the targets are non-decreasing the walk over the table and the segments is one monotone pass: O(count + segments) with no allocation per target,
  * typically one short GL-4 integral per target when targets are dense. Repeated targets cost nothing extra.
  * @see `sampleByLength` (the same walk for evenly spaced targets); kurbo `ParamCurveArclen::inv_arclen`.
  * @param lengths arc lengths, length units: finite and non-decreasing (lengths[i] ≥ lengths[i − 1]); any values,
@@ -68,31 +64,8 @@ export function parametersAtLengths(
   }
   const a = checkAccuracy(accuracy);
   if (n === 0) return out;
-  const { cumulative } = arcLengthTable(data, TABLE_SHARE * a);
-  const { knots } = data;
-  const segments = cumulative.length - 1;
-  const total = cumulative[segments]!;
-  const tolerance = SOLVE_SHARE * a;
-  cursor.bind(data, 0.5 * PARTIAL_SHARE * a).reset(0);
-  let segment = 0;
-  for (let j = 0; j < n; j++) {
-    const s = list[j]!;
-    if (!(s > 0)) {
-      out[j] = knots[0]!;
-      continue;
-    }
-    if (s >= total) {
-      out[j] = knots[segments]!;
-      continue;
-    }
-    // The last segment whose start is ≤ s (s < total, so it is at most segments − 1).
-    if (cumulative[segment + 1]! <= s) {
-      while (cumulative[segment + 1]! <= s) segment++;
-      cursor.reset(segment);
-    }
-    const t = solveLength(cursor, s - cumulative[segment]!, tolerance);
-    out[j] = t >= 1 ? knots[segment + 1]! : knots[segment]! + t * (knots[segment + 1]! - knots[segment]!);
-  }
-  cursor.release();
+  const walk = beginLengthWalk(data, a);
+  for (let j = 0; j < n; j++) out[j] = walk.seek(list[j]!).parameter();
+  walk.release();
   return out;
 }

@@ -1,6 +1,6 @@
 /**
  * The inverse of arc length inside one segment: a cursor that carries s(t) along incrementally, and the safeguarded
- * Newton solve that `parameterAtLength` and `sampleByLength` share. Internal to `arc-length.ts`.
+ * Newton solve that the walk of every inverse function runs (`arc-length-walk.ts`).
  * @module
  */
 import type { SplineData } from '../core/spline-data.ts';

@@ -3,8 +3,10 @@
  *
  * s(u) = ∫_{u_0}^{u} |dP/du| du. Per segment the integral is adaptive Gauss–Legendre quadrature with an a-priori
  * error bound per interval (`arc-length-quadrature.ts`); across the spline a cumulative table of segment lengths is
- * memoized per spline and accuracy (docs/design.md §7.2). The inverse is safeguarded Newton within the segment's bracket
- * (`arc-length-solve.ts`). Every function works on the flat {@link SplineData} with one code path for any dimension.
+ * memoized per spline and accuracy (docs/design.md §7.2). Every function walks that table the same way
+ * (`arc-length-walk.ts`: at a knot the segment that starts there, docs/design.md §4); the inverse is safeguarded Newton
+ * within the segment's bracket (`arc-length-solve.ts`). Every function works on the flat {@link SplineData} with one
+ * code path for any dimension.
  *
  * Error budget, for a requested `accuracy` a (absolute, length units): every table entry is within a/2 of the
  * true cumulative length, a partial segment integral within a/4, and the inverse stops when its residual is within
@@ -21,15 +23,10 @@ import { DEFAULT_ACCURACY } from '../base/constants.ts';
 import { describe, finiteNumber } from '../base/validate.ts';
 import { evaluateSegment, locate, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
-import { Cursor, solveLength } from './arc-length-solve.ts';
 import { speedSplits } from './arc-length-speed.ts';
+import { LengthWalk, TABLE_SHARE } from './arc-length-walk.ts';
 
-/** Fractions of `accuracy` given to the table, to one partial-segment integral and to the inverse's residual. */
-export const TABLE_SHARE = 0.5;
-/** See {@link TABLE_SHARE}. */
-export const PARTIAL_SHARE = 0.25;
-/** See {@link TABLE_SHARE}. */
-export const SOLVE_SHARE = 0.25;
+export { PARTIAL_SHARE, SOLVE_SHARE, TABLE_SHARE } from './arc-length-walk.ts';
 
 /** Tables kept per spline; a sweep over many accuracies evicts the oldest. */
 const MAX_TABLES_PER_SPLINE = 8;
@@ -197,62 +194,37 @@ export function splineLength(data: SplineData, accuracy: number = DEFAULT_ACCURA
  */
 export function lengthAt(data: SplineData, u: number, accuracy: number = DEFAULT_ACCURACY): number {
   finiteNumber(u, 'u');
-  const a = checkAccuracy(accuracy);
-  const { cumulative } = arcLengthTable(data, TABLE_SHARE * a);
+  const walk = beginLengthWalk(data, checkAccuracy(accuracy));
   const { knots } = data;
-  const last = knots.length - 1;
-  if (u <= knots[0]!) return 0;
-  if (u >= knots[last]!) return cumulative[last]!;
-  const where = locate(data, u, scratch);
-  const t = where.t;
-  const base = cumulative[where.segment]!;
-  if (t <= 0) return base;
-  // Never past the table's next entry: keeps lengthAt within [0, L] and consistent across the knot (the clamp moves
-  // the value towards the exact one, which the entry is within the accuracy of).
-  const partial = integrateSpeed(data, speedSplits(data), where.segment, 0, t, PARTIAL_SHARE * a);
-  return Math.min(base + partial, cumulative[where.segment + 1]!);
+  let s: number;
+  if (u <= knots[0]!) s = 0;
+  else if (u >= knots[knots.length - 1]!) s = walk.total;
+  else {
+    const where = locate(data, u, scratch);
+    s = walk.lengthTo(where.segment, where.t);
+  }
+  walk.release();
+  return s;
 }
 
 const scratch = { segment: 0, t: 0 };
 
-/** The one cursor of the inverse functions (they never nest). */
-const cursor = new Cursor();
+/** The one walk of the arc-length functions (they never nest). */
+const walk = new LengthWalk();
 
-/** Where `parameterAtLength` landed: segment and local t. */
-const found = { segment: 0, t: 0 };
-
-/** Locates s in the table and solves for t; writes `found`. s is clamped to [0, L]. */
-function inverse(data: SplineData, s: number, accuracy: number): void {
-  const { cumulative } = arcLengthTable(data, TABLE_SHARE * accuracy);
-  const segments = cumulative.length - 1;
-  if (!(s > 0)) {
-    found.segment = 0;
-    found.t = 0;
-    return;
-  }
-  if (s >= cumulative[segments]!) {
-    found.segment = segments - 1;
-    found.t = 1;
-    return;
-  }
-  // The last segment whose start is ≤ s.
-  let lo = 0;
-  let hi = segments;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >>> 1;
-    if (cumulative[mid]! <= s) lo = mid;
-    else hi = mid;
-  }
-  cursor.bind(data, 0.5 * PARTIAL_SHARE * accuracy).reset(lo);
-  found.segment = lo;
-  found.t = solveLength(cursor, s - cumulative[lo]!, SOLVE_SHARE * accuracy);
-  cursor.release();
+/**
+ * The module's {@link LengthWalk}, bound to `data`'s memoized table for `accuracy` (checked, > 0) and at the start;
+ * `release()` it when done. The walk behind every arc-length function, here and in `arc-length-batch.ts`.
+ */
+export function beginLengthWalk(data: SplineData, accuracy: number): LengthWalk {
+  return walk.begin(data, arcLengthTable(data, TABLE_SHARE * accuracy).cumulative, accuracy);
 }
 
 /**
  * The spline parameter u at arc length s from u_0: the inverse of {@link lengthAt}, s(u) = s.
  *
- * The segment comes from the memoized table by binary search; inside it, Newton's method on s(t) − s with the exact
+ * The segment comes from the memoized table by binary search (at a knot's table entry, the segment that starts
+ * there, so the knot's u exactly); inside it, Newton's method on s(t) − s with the exact
  * derivative |dP/dt| (each step solves the cubic Taylor model of s, using d|P′|/dt and d²|P′|/dt²), safeguarded by
  * bisection whenever a step leaves the bracket or the speed vanishes (cusps), with the arc-length increments
  * integrated adaptively. Cost: O(log segments) plus 2–4 short integrals.
@@ -269,11 +241,10 @@ function inverse(data: SplineData, s: number, accuracy: number): void {
  * ```
  */
 export function parameterAtLength(data: SplineData, s: number, accuracy: number = DEFAULT_ACCURACY): number {
-  inverse(data, finiteNumber(s, 's'), checkAccuracy(accuracy));
-  const { knots } = data;
-  const i = found.segment;
-  if (found.t >= 1) return knots[i + 1]!;
-  return knots[i]! + found.t * (knots[i + 1]! - knots[i]!);
+  finiteNumber(s, 's');
+  const u = beginLengthWalk(data, checkAccuracy(accuracy)).seek(s).parameter();
+  walk.release();
+  return u;
 }
 
 /**
@@ -282,7 +253,8 @@ export function parameterAtLength(data: SplineData, s: number, accuracy: number 
  * @param out `dimension` coordinates are written at offset 0; returned.
  * @param accuracy absolute bound in arc length as for `parameterAtLength`; the point is then within accuracy of the
  *   exact point at s (|P(u′) − P(u)| ≤ |s(u′) − s(u)|).
- * @returns `out`. At s ≥ L the end point exactly (the first point of a closed spline); at s ≤ 0 the first point.
+ * @returns `out`. At s ≥ L the end point exactly (the first point of a closed spline); at s ≤ 0 the first point; at
+ *   a knot's table entry that knot's point exactly.
  * @throws TypeError / RangeError naming `s`, `out` or `accuracy`.
  * @example
  * ```ts
@@ -296,8 +268,10 @@ export function pointAtLength(
   accuracy: number = DEFAULT_ACCURACY,
 ): Float64Array {
   checkOut(out, data.dimension);
-  inverse(data, finiteNumber(s, 's'), checkAccuracy(accuracy));
-  evaluateSegment(data, found.segment, found.t, 0, out);
+  finiteNumber(s, 's');
+  beginLengthWalk(data, checkAccuracy(accuracy)).seek(s);
+  evaluateSegment(data, walk.segment, walk.t, 0, out);
+  walk.release();
   return out;
 }
 
@@ -308,7 +282,9 @@ export function pointAtLength(
  * Walks the segments in order with the memoized table, warm-starting each Newton solve from the previous sample
  * (bracket [t_prev, 1], increments integrated from t_prev, so the error does not accumulate beyond the segment's
  * share), so the cost is O(count + segments) with no allocation per point: typically one GL-4 rule per point
- * (measured: 4–7 million points per second on a 999-segment Catmull–Rom spline at the default accuracy).
+ * (measured: 4–7 million points per second on a 999-segment Catmull–Rom spline at the default accuracy). The
+ * segment of s_j is chosen as `parameterAtLength` chooses it: an s_j equal to a knot's table entry gives that knot
+ * (its u and point exactly).
  * @param count integer ≥ 2.
  * @param out Float64Array of length ≥ count·dimension.
  * @param accuracy absolute bound in arc length per point: |s(u_j) − s_j| ≤ accuracy, so every spacing is within
@@ -337,27 +313,14 @@ export function sampleByLength(
   if (parameters !== undefined && (!(parameters instanceof Float64Array) || parameters.length < count)) {
     throw new TypeError(`parameters must be a Float64Array of length ≥ ${count}, got ${describe(parameters)}`);
   }
-  const a = checkAccuracy(accuracy);
-  const { cumulative } = arcLengthTable(data, TABLE_SHARE * a);
-  const { knots } = data;
-  const segments = cumulative.length - 1;
-  const total = cumulative[segments]!;
-  const tolerance = SOLVE_SHARE * a;
-  cursor.bind(data, 0.5 * PARTIAL_SHARE * a).reset(0);
-  let segment = 0;
-  evaluateSegment(data, 0, 0, 0, out, 0);
-  if (parameters !== undefined) parameters[0] = knots[0]!;
-  for (let j = 1; j < count - 1; j++) {
-    const target = (total * j) / (count - 1);
-    while (segment < segments - 1 && target > cumulative[segment + 1]!) cursor.reset(++segment);
-    const t = total > 0 ? solveLength(cursor, target - cumulative[segment]!, tolerance) : 0;
-    evaluateSegment(data, segment, t, 0, out, j * d);
-    if (parameters !== undefined) {
-      parameters[j] = t >= 1 ? knots[segment + 1]! : knots[segment]! + t * (knots[segment + 1]! - knots[segment]!);
-    }
+  beginLengthWalk(data, checkAccuracy(accuracy));
+  const total = walk.total;
+  for (let j = 0; j < count; j++) {
+    if (j === count - 1) walk.seekEnd();
+    else walk.seek((total * j) / (count - 1));
+    evaluateSegment(data, walk.segment, walk.t, 0, out, j * d);
+    if (parameters !== undefined) parameters[j] = walk.parameter();
   }
-  cursor.release();
-  evaluateSegment(data, segments - 1, 1, 0, out, (count - 1) * d);
-  if (parameters !== undefined) parameters[count - 1] = knots[segments]!;
+  walk.release();
   return out;
 }

@@ -12,6 +12,7 @@ import {
   segmentLength,
   splineLength,
 } from '../../src/measure/arc-length.ts';
+import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { integrateSpeed, MAX_SPLITS } from '../../src/measure/arc-length-quadrature.ts';
 import { speedSplits } from '../../src/measure/arc-length-speed.ts';
 import { dataOf } from '../../src/spline.ts';
@@ -452,6 +453,55 @@ describe('invariants', () => {
       }
       expect(worst).toBeLessThanOrEqual(2 * a + 1e-13);
     });
+  });
+});
+
+describe('the knot convention (DESIGN.md §4): at a knot, the segment that starts there; at L, the end', () => {
+  // Constant speed 1 on two equal segments: both integrate to the same double x, so the table is exactly
+  // [0, x, 2x] and the middle target of an odd-count sampleByLength, (2x·1)/2, is the knot's entry x exactly.
+  const LINE = dataOf(new HermiteSpline({ points: [[0], [1], [2]], tangents: [[1], [1], [1]] }));
+  // The same with a zero-length segment between: the table is [0, x, x, 2x]; at s = x, u is anywhere in [1, 2].
+  const RUN = dataOf(
+    new HermiteSpline({
+      points: [[0], [1], [1], [2]],
+      inTangents: [[1], [1], [0], [1]],
+      outTangents: [[1], [0], [1], [1]],
+    }),
+  );
+
+  it.each([
+    ['the line', LINE, 1, 1],
+    ['across a zero-length segment (the last segment of the run that starts at the entry)', RUN, 2, 1],
+  ] as const)('%s: every inverse gives the knot and its point exactly at its table entry', (_what, data, u, p) => {
+    for (const a of [1e-3, 1e-9, 1e-12]) {
+      const { cumulative } = arcLengthTable(data, a / 2);
+      const total = cumulative[cumulative.length - 1]!;
+      const uN = data.knots[data.knots.length - 1]!;
+      const entry = lengthAt(data, u, a);
+      expect(entry).toBe(total / 2);
+      expect(parameterAtLength(data, entry, a)).toBe(u);
+      expect(Array.from(pointAtLength(data, entry, new Float64Array(1), a))).toEqual([p]);
+      expect(Array.from(parametersAtLengths(data, [0, entry, entry, total], undefined, a))).toEqual([0, u, u, uN]);
+      // Before the one walk, sampleByLength took the segment that ends at the knot here (t just below 1).
+      const us = new Float64Array(3);
+      const points = sampleByLength(data, 3, new Float64Array(3), a, us);
+      expect(Array.from(us)).toEqual([0, u, uN]);
+      expect(Array.from(points)).toEqual([0, p, 2]);
+    }
+  });
+
+  it('lengthAt takes the table entry at every knot and exactly L at u_N; s ≥ L gives u_N and the end point', () => {
+    for (const data of [LINE, RUN]) {
+      const { cumulative } = arcLengthTable(data, 1e-9 / 2);
+      Array.from(data.knots).forEach((u, i) => {
+        expect(lengthAt(data, u, 1e-9)).toBe(cumulative[i]);
+      });
+      const uN = data.knots[data.knots.length - 1]!;
+      const total = splineLength(data, 1e-9);
+      expect(parameterAtLength(data, total, 1e-9)).toBe(uN);
+      expect(parameterAtLength(data, 2 * total, 1e-9)).toBe(uN);
+      expect(Array.from(pointAtLength(data, total, new Float64Array(1), 1e-9))).toEqual([2]);
+    }
   });
 });
 

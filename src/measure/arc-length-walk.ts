@@ -1,0 +1,142 @@
+/**
+ * The one walk over a spline's arc-length table, internal to `arc-length.ts` and `arc-length-batch.ts`: from an arc
+ * length s to its segment and local t (for `parameterAtLength`, `pointAtLength`, `sampleByLength` and
+ * `parametersAtLengths`), and from a segment and t to s (for `lengthAt`).
+ *
+ * Knot convention (docs/design.md §4, as `point` takes u): the segment of s is the last one whose table entry (start) is
+ * ≤ s, so s equal to the entry s(u_i) of an interior knot gives segment i, the one that starts there, at t = 0:
+ * u_i and p_i exactly. s ≤ 0 gives the start of segment 0; s ≥ L the end of the last segment (t = 1). A run of
+ * zero-length segments shares one entry; s equal to it gives the last segment of the run that starts there.
+ * The error budget (the shares below) is the one `arc-length.ts` describes.
+ * @module
+ */
+import type { SplineData } from '../core/spline-data.ts';
+import { integrateSpeed } from './arc-length-quadrature.ts';
+import { Cursor, solveLength } from './arc-length-solve.ts';
+
+/** Fractions of `accuracy` given to the table, to one partial-segment integral and to the inverse's residual. */
+export const TABLE_SHARE = 0.5;
+/** See {@link TABLE_SHARE}. */
+export const PARTIAL_SHARE = 0.25;
+/** See {@link TABLE_SHARE}. */
+export const SOLVE_SHARE = 0.25;
+
+/** Segments a forward seek steps through one by one before it falls back to binary search. */
+const NEAR_STEPS = 4;
+
+/**
+ * A walk over one spline's memoized arc-length table (`cumulative`, within TABLE_SHARE·a of s(u_i)) with one
+ * {@link Cursor} inside the current segment. For non-decreasing targets each seek warm-starts Newton from the previous
+ * target's t in the same segment (the increments integrated from there), and the segment search steps forward, so a
+ * sorted batch costs O(count + segments) with no allocation; a target behind the current segment, or far ahead,
+ * is found by binary search. Bind with {@link begin}, {@link release} when done (the walks of a module never nest).
+ */
+export class LengthWalk {
+  /** The segment of the last seek, 0 … segments − 1. */
+  segment = 0;
+  /** The local parameter of the last seek in its segment, in [0, 1]. */
+  t = 0;
+  /** The bound spline. */
+  data!: SplineData;
+  /** Its table for TABLE_SHARE·accuracy: segments + 1 non-decreasing entries, the last the length L. */
+  cumulative!: Float64Array;
+  /** The inverse's residual bound, SOLVE_SHARE·accuracy (length units). */
+  tolerance = 0;
+  /** The bound on one partial-segment integral of {@link lengthTo}, PARTIAL_SHARE·accuracy (length units). */
+  partialShare = 0;
+  readonly #cursor = new Cursor();
+
+  /**
+   * Binds the walk to a spline, its table for TABLE_SHARE·accuracy and `accuracy` (absolute, length units, > 0),
+   * and moves it to the start of segment 0.
+   */
+  begin(data: SplineData, cumulative: Float64Array, accuracy: number): this {
+    this.data = data;
+    this.cumulative = cumulative;
+    this.tolerance = SOLVE_SHARE * accuracy;
+    this.partialShare = PARTIAL_SHARE * accuracy;
+    this.#cursor.bind(data, 0.5 * PARTIAL_SHARE * accuracy).reset(0);
+    this.segment = 0;
+    this.t = 0;
+    return this;
+  }
+
+  /** Drops the references to the spline and its table, so a module-level walk does not keep them alive. */
+  release(): void {
+    this.#cursor.release();
+    this.data = undefined as unknown as SplineData;
+    this.cumulative = undefined as unknown as Float64Array;
+  }
+
+  /** The spline's length L, the table's last entry. */
+  get total(): number {
+    return this.cumulative[this.cumulative.length - 1]!;
+  }
+
+  /**
+   * Moves to arc length s from u_0 (clamped to [0, L]): sets {@link segment} and {@link t} by the knot convention
+   * above, with |s(segment, t) − s| ≤ {@link tolerance} from safeguarded Newton (`solveLength`).
+   */
+  seek(s: number): this {
+    const c = this.cumulative;
+    const segments = c.length - 1;
+    if (!(s > 0)) {
+      this.segment = 0;
+      this.t = 0;
+      return this;
+    }
+    if (s >= c[segments]!) return this.seekEnd();
+    // The last segment whose start is ≤ s (s < L, so at most segments − 1): c[lo] ≤ s < c[hi].
+    const cursor = this.#cursor;
+    let lo = cursor.segment;
+    let hi = segments;
+    if (c[lo]! <= s) {
+      for (let step = 0; step < NEAR_STEPS && c[lo + 1]! <= s; step++) lo++;
+    } else {
+      hi = lo;
+      lo = 0;
+    }
+    if (c[lo + 1]! <= s) {
+      while (hi - lo > 1) {
+        const mid = (lo + hi) >>> 1;
+        if (c[mid]! <= s) lo = mid;
+        else hi = mid;
+      }
+    }
+    if (lo !== cursor.segment) cursor.reset(lo);
+    this.segment = lo;
+    this.t = solveLength(cursor, s - c[lo]!, this.tolerance);
+    return this;
+  }
+
+  /** Moves to u_N: the end of the last segment (t = 1), whatever the length. */
+  seekEnd(): this {
+    this.segment = this.cumulative.length - 2;
+    this.t = 1;
+    return this;
+  }
+
+  /** The spline parameter of the current position: u_i + t·h_i, exactly u_i at t = 0 and u_{i+1} at t = 1. */
+  parameter(): number {
+    const { knots } = this.data;
+    const i = this.segment;
+    const t = this.t;
+    if (t >= 1) return knots[i + 1]!;
+    if (t <= 0) return knots[i]!;
+    return knots[i]! + t * (knots[i + 1]! - knots[i]!);
+  }
+
+  /**
+   * The arc length from u_0 to local t of `segment` (t in [0, 1]): the table entry plus one adaptive partial integral
+   * within {@link partialShare}, never past the next entry (which keeps s within [0, L] and consistent across the
+   * knot: the clamp moves the value towards the exact one, which the entry is within the accuracy of). Exactly the
+   * entry at t ≤ 0. Does not move the walk.
+   */
+  lengthTo(segment: number, t: number): number {
+    const c = this.cumulative;
+    const base = c[segment]!;
+    if (t <= 0) return base;
+    const partial = integrateSpeed(this.data, this.#cursor.splits, segment, 0, t, this.partialShare);
+    return Math.min(base + partial, c[segment + 1]!);
+  }
+}
