@@ -16,11 +16,8 @@
  *   (1970), doi 10.1145/321607.321609; C. Moler, "Makima piecewise cubic interpolation", MathWorks blog (2019).
  * @module
  */
-import { oneOf } from '../base/validate.ts';
-import { fillLocalEnds } from './ends.ts';
-import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
-
-const AKIMA_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'clamped'];
+import { LOCAL_ENDS, ruleTangents } from './kernel.ts';
+import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /** SciPy's relative cutoff below which the Akima weights count as zero (`break_mult = 1e-9`). */
 const BREAK_MULT = 1e-9;
@@ -40,7 +37,8 @@ const BREAK_MULT = 1e-9;
  * @param problem n ≥ 2 points, strictly increasing knots (n, or n + 1 when closed), any dimension.
  * @param modified false for Akima (1970), true for makima (Moler 2019), which avoids overshoot on flat runs.
  * @returns C1 tangents: `inTangents` and `outTangents` are the same `Float64Array` of n·dimension values.
- * @throws RangeError for fewer than 2 points or an unsupported end kind (`'not-a-knot'`).
+ * @throws RangeError for fewer than 2 points, wrong array lengths, non-increasing knots or an unsupported end kind
+ *   (`'not-a-knot'`), as `kernel.ts` `checkProblem`.
  * Degenerate input: collinear points give the line's slope exactly; all-equal weights fall back to the mean above;
  * a closed pair gives the knot-independent mean (δ₀ + δ₁)/2. Never NaN for finite input (division only by a positive
  * w₁ + w₂). Cost O(n·dimension); agrees with SciPy to a few ulps.
@@ -52,56 +50,50 @@ const BREAK_MULT = 1e-9;
  * akimaTangents(problem, false).outTangents; // Float64Array [-0.5, 0.5, 0, 0, 0], as SciPy
  */
 export function akimaTangents(problem: TangentProblem, modified: boolean): Tangents {
-  const { dimension: d, count: n, points, knots, closed, ends } = problem;
-  const method = modified ? 'makima' : 'akima';
-  if (n < 2) throw new RangeError(`points must hold at least 2 points for method '${method}', got ${n}`);
-  if (!closed) oneOf(ends.kind, `ends for method '${method}'`, AKIMA_ENDS);
-  const segments = closed ? n : n - 1;
-  const m = new Float64Array(n * d);
-  // p[j] = δ_{j−2}, j = 0 … n + 2 (padded or wrapped); w[i] = w₁ + w₂ at knot i; f2[i] = w₂.
-  const p = new Float64Array(n + 3);
-  const w = new Float64Array(n);
-  const f2 = new Float64Array(n);
-  for (let k = 0; k < d; k++) {
-    if (closed) {
-      for (let j = 0; j < n + 3; j++) {
-        const s = (j - 2 + 2 * n) % n;
-        const next = ((s + 1) % n) * d;
-        p[j] = (points[next + k]! - points[s * d + k]!) / (knots[s + 1]! - knots[s]!);
+  const { dimension: d, count: n, closed } = problem;
+  return ruleTangents(
+    problem,
+    modified ? makimaRule : akimaRule,
+    true,
+    ({ slope }, _in, m) => {
+      // Two open points: the ends below give the chord.
+      if (!closed && n === 2) return;
+      // p[j] = δ_{j−2}, j = 0 … n + 2 (padded or wrapped); w[i] = w₁ + w₂ at knot i; f2[i] = w₂.
+      const p = new Float64Array(n + 3);
+      const w = new Float64Array(n);
+      const f2 = new Float64Array(n);
+      for (let k = 0; k < d; k++) {
+        if (closed) {
+          for (let j = 0; j < n + 3; j++) p[j] = slope[((j - 2 + 2 * n) % n) * d + k]!;
+        } else {
+          for (let s = 0; s < n - 1; s++) p[s + 2] = slope[s * d + k]!;
+          p[1] = 2 * p[2]! - p[3]!;
+          p[0] = 2 * p[1]! - p[2]!;
+          p[n + 1] = 2 * p[n]! - p[n - 1]!;
+          p[n + 2] = 2 * p[n + 1]! - p[n]!;
+        }
+        let max = 0;
+        for (let i = 0; i < n; i++) {
+          let a = Math.abs(p[i + 3]! - p[i + 2]!);
+          let b = Math.abs(p[i + 1]! - p[i]!);
+          if (modified) {
+            a += 0.5 * Math.abs(p[i + 3]! + p[i + 2]!);
+            b += 0.5 * Math.abs(p[i + 1]! + p[i]!);
+          }
+          f2[i] = b;
+          w[i] = a + b;
+          if (w[i]! > max) max = w[i]!;
+        }
+        const cutoff = BREAK_MULT * max;
+        for (let i = 0; i < n; i++) {
+          const wi = w[i]!;
+          m[i * d + k] = wi > cutoff ? p[i + 1]! + (f2[i]! / wi) * (p[i + 2]! - p[i + 1]!) : 0.5 * (p[i + 3]! + p[i]!);
+        }
       }
-    } else {
-      for (let s = 0; s < segments; s++) {
-        p[s + 2] = (points[(s + 1) * d + k]! - points[s * d + k]!) / (knots[s + 1]! - knots[s]!);
-      }
-      if (n === 2) {
-        m[k] = m[d + k] = p[2]!;
-        continue;
-      }
-      p[1] = 2 * p[2]! - p[3]!;
-      p[0] = 2 * p[1]! - p[2]!;
-      p[n + 1] = 2 * p[n]! - p[n - 1]!;
-      p[n + 2] = 2 * p[n + 1]! - p[n]!;
-    }
-    let max = 0;
-    for (let i = 0; i < n; i++) {
-      let a = Math.abs(p[i + 3]! - p[i + 2]!);
-      let b = Math.abs(p[i + 1]! - p[i]!);
-      if (modified) {
-        a += 0.5 * Math.abs(p[i + 3]! + p[i + 2]!);
-        b += 0.5 * Math.abs(p[i + 1]! + p[i]!);
-      }
-      f2[i] = b;
-      w[i] = a + b;
-      if (w[i]! > max) max = w[i]!;
-    }
-    const cutoff = BREAK_MULT * max;
-    for (let i = 0; i < n; i++) {
-      const wi = w[i]!;
-      m[i * d + k] = wi > cutoff ? p[i + 1]! + (f2[i]! / wi) * (p[i + 2]! - p[i + 1]!) : 0.5 * (p[i + 3]! + p[i]!);
-    }
-  }
-  if (!closed && ends.kind !== 'default') fillLocalEnds(problem, m, m);
-  return { inTangents: m, outTangents: m };
+    },
+    // The default ends are the interior formula on the padded slopes, written above.
+    () => {},
+  );
 }
 
 /**
@@ -115,7 +107,7 @@ export const akimaRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 2,
   options: [],
-  ends: AKIMA_ENDS,
+  ends: LOCAL_ENDS,
   tangents: (problem) => akimaTangents(problem, false),
 };
 
@@ -130,6 +122,6 @@ export const makimaRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 2,
   options: [],
-  ends: AKIMA_ENDS,
+  ends: LOCAL_ENDS,
   tangents: (problem) => akimaTangents(problem, true),
 };

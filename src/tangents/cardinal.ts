@@ -12,7 +12,7 @@
  * @module
  */
 import { numberInRange, readPerPoint } from '../base/validate.ts';
-import { type KnotWeights, localTangents } from './catmull-rom.ts';
+import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /**
@@ -72,7 +72,7 @@ export function cardinalTangents(problem: TangentProblem, tension: Float64Array)
     w[0] = (s * hNext) / sum;
     w[1] = (s * hPrev) / sum;
   };
-  return localTangents(problem, 'cardinal', weights, true);
+  return localTangents(problem, cardinalRule, weights, true);
 }
 
 /**
@@ -87,7 +87,7 @@ export const cardinalRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: ['tension'],
-  ends: ['default', 'natural', 'clamped'],
+  ends: LOCAL_ENDS,
   tangents: (problem, options) =>
     cardinalTangents(problem, perPointOption(options, 'tension', problem.count, -Infinity, Infinity)),
 };

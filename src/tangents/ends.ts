@@ -1,6 +1,6 @@
 /**
- * End-tangent helpers shared by the local tangent rules (catmull-rom, cardinal, kochanek-bartels,
- * finite-difference).
+ * The open ends shared by every tangent rule but natural (catmull-rom, cardinal, kochanek-bartels, finite-difference,
+ * akima, monotone), run by `kernel.ts` after the interior tangents.
  * @module
  */
 import type { TangentProblem } from './types.ts';
@@ -34,16 +34,22 @@ export function writeNaturalEnd(
 
 /**
  * Fills the two end tangents of an open spline from `problem.ends`, after the interior ones are known.
- * - `'default'` and `'natural'`: {@link writeNaturalEnd} on both ends. With only two points, both ends are natural
- *   at once, which gives the straight chord: m = (x₁ − x₀)/h.
  * - `'clamped'`: the given vectors.
- * `inTangents` and `outTangents` may be the same array (C1 rules).
- * @throws RangeError for `'not-a-knot'`, which only the natural rule supports.
+ * - Two points (any other kind): both ends are natural at once, which gives the straight chord: m = (x₁ − x₀)/h.
+ * - `'default'`: `ownDefault()` when the rule has its own default ends (monotone's shape-preserving slopes, Akima's
+ *   padding), else as `'natural'`.
+ * - `'natural'`: {@link writeNaturalEnd} on both ends.
+ * `inTangents` and `outTangents` may be the same array (C1 rules). The kind was checked against the rule
+ * (`kernel.ts` `checkProblem`): `'not-a-knot'`, which only the natural rule supports, never reaches here.
  */
-export function fillLocalEnds(problem: TangentProblem, inTangents: Float64Array, outTangents: Float64Array): void {
+export function fillLocalEnds(
+  problem: TangentProblem,
+  inTangents: Float64Array,
+  outTangents: Float64Array,
+  ownDefault?: () => void,
+): void {
   const { dimension: d, count: n, points, knots, ends } = problem;
   const last = (n - 1) * d;
-  if (ends.kind === 'not-a-knot') throw new RangeError("ends 'not-a-knot' needs the natural method");
   if (ends.kind === 'clamped') {
     for (let k = 0; k < d; k++) {
       inTangents[k] = outTangents[k] = ends.start[k]!;
@@ -59,6 +65,10 @@ export function fillLocalEnds(problem: TangentProblem, inTangents: Float64Array,
     }
     return;
   }
+  if (ends.kind === 'default' && ownDefault !== undefined) {
+    ownDefault();
+    return;
+  }
   // The start's far end is the in-tangent of knot 1; the finish's far end is the out-tangent of knot n−2.
   writeNaturalEnd(problem, true, outTangents, inTangents);
   writeNaturalEnd(problem, false, inTangents, outTangents);
@@ -66,26 +76,4 @@ export function fillLocalEnds(problem: TangentProblem, inTangents: Float64Array,
     inTangents[k] = outTangents[k]!;
     outTangents[last + k] = inTangents[last + k]!;
   }
-}
-
-/** Knot intervals and chord velocities of a problem, one per segment (n − 1 open, n closed). */
-export interface Chords {
-  /** h_i = u_{i+1} − u_i. */
-  readonly h: Float64Array;
-  /** δ_i = (p_{i+1} − p_i)/h_i, flat `segments·dimension` (p_n is p_0 on a closed spline). */
-  readonly slope: Float64Array;
-}
-
-/** Computes the knot intervals and chord velocities (docs/formulas.md notation Δ_i and v_i) shared by the global rules. */
-export function chords(problem: TangentProblem): Chords {
-  const { dimension: d, count: n, points, knots, closed } = problem;
-  const segments = closed ? n : n - 1;
-  const h = new Float64Array(segments);
-  const slope = new Float64Array(segments * d);
-  for (let i = 0; i < segments; i++) {
-    h[i] = knots[i + 1]! - knots[i]!;
-    const next = ((i + 1) % n) * d;
-    for (let k = 0; k < d; k++) slope[i * d + k] = (points[next + k]! - points[i * d + k]!) / h[i]!;
-  }
-  return { h, slope };
 }

@@ -16,7 +16,7 @@
  * (x_{i+1} − x_{i−1})/(u_{i+1} − u_{i−1}) = (h_{i−1}·v_{i−1} + h_i·v_i)/(h_{i−1} + h_i).
  * @module
  */
-import { type KnotWeights, localTangents } from './catmull-rom.ts';
+import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 const meanWeights: KnotWeights = (_i, _hPrev, _hNext, w) => {
@@ -44,7 +44,7 @@ const meanWeights: KnotWeights = (_i, _hPrev, _hNext, w) => {
  * t.outTangents[1]; // 1.5 = (1 + 2)/2, where Catmull–Rom gives 4/3
  */
 export function finiteDifferenceTangents(problem: TangentProblem): Tangents {
-  return localTangents(problem, 'finite-difference', meanWeights, true);
+  return localTangents(problem, finiteDifferenceRule, meanWeights, true);
 }
 
 /**
@@ -58,6 +58,6 @@ export const finiteDifferenceRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: [],
-  ends: ['default', 'natural', 'clamped'],
+  ends: LOCAL_ENDS,
   tangents: (problem) => finiteDifferenceTangents(problem),
 };

@@ -15,7 +15,7 @@
  * @module
  */
 import { checkPerPoint, perPointOption } from './cardinal.ts';
-import { type KnotWeights, localTangents } from './catmull-rom.ts';
+import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /**
@@ -65,7 +65,7 @@ export function kochanekBartelsTangents(
     w[2] = (t * cm * bp * hNext) / sum; // c
     w[3] = (t * cp * bm * hPrev) / sum; // d
   };
-  return localTangents(problem, 'kochanek-bartels', weights, false);
+  return localTangents(problem, kochanekBartelsRule, weights, false);
 }
 
 /**
@@ -80,7 +80,7 @@ export const kochanekBartelsRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: ['tension', 'continuity', 'bias'],
-  ends: ['default', 'natural', 'clamped'],
+  ends: LOCAL_ENDS,
   tangents: (problem, options) =>
     kochanekBartelsTangents(
       problem,

@@ -16,11 +16,8 @@
  *   F. N. Fritsch, R. E. Carlson, SIAM J. Numer. Anal. 17(2):238–246 (1980), doi 10.1137/0717021.
  * @module
  */
-import { oneOf } from '../base/validate.ts';
-import { chords, fillLocalEnds } from './ends.ts';
-import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
-
-const MONOTONE_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'clamped'];
+import { eachInteriorKnot, LOCAL_ENDS, ruleTangents } from './kernel.ts';
+import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /** SciPy's one-sided three-point end slope, limited to preserve shape (`PchipInterpolator._edge_case`). */
 function edgeSlope(h0: number, h1: number, m0: number, m1: number): number {
@@ -43,7 +40,8 @@ function edgeSlope(h0: number, h1: number, m0: number, m1: number): number {
  *
  * @param problem n ≥ 2 points, strictly increasing knots (n, or n + 1 when closed), any dimension.
  * @returns C1 tangents: `inTangents` and `outTangents` are the same `Float64Array` of n·dimension values.
- * @throws RangeError for fewer than 2 points or an unsupported end kind (`'not-a-knot'`).
+ * @throws RangeError for fewer than 2 points, wrong array lengths, non-increasing knots or an unsupported end kind
+ *   (`'not-a-knot'`), as `kernel.ts` `checkProblem`.
  * Degenerate input: repeated values give zero tangents there (flat pieces stay flat); a closed pair gives zero
  * tangents (its two chords always have opposite signs or are zero). Never NaN for finite input: divisions are by
  * non-zero slopes, and overflow of w/δ for subnormal δ gives m = 0, as in SciPy.
@@ -56,36 +54,31 @@ function edgeSlope(h0: number, h1: number, m0: number, m1: number): number {
  * monotoneTangents(problem).outTangents; // Float64Array [1.5, 0, 0, 1.5], as scipy.interpolate.PchipInterpolator
  */
 export function monotoneTangents(problem: TangentProblem): Tangents {
-  const { dimension: d, count: n, closed, ends } = problem;
-  if (n < 2) throw new RangeError(`points must hold at least 2 points for method 'monotone', got ${n}`);
-  if (!closed) oneOf(ends.kind, "ends for method 'monotone'", MONOTONE_ENDS);
-  const segments = closed ? n : n - 1;
-  const { h, slope } = chords(problem);
-  const m = new Float64Array(n * d);
-  for (let i = closed ? 0 : 1; i < segments; i++) {
-    const prev = (i - 1 + segments) % segments;
-    const w1 = 2 * h[i]! + h[prev]!;
-    const w2 = h[i]! + 2 * h[prev]!;
-    for (let k = 0; k < d; k++) {
-      const a = slope[prev * d + k]!;
-      const b = slope[i * d + k]!;
-      m[i * d + k] = a === 0 || b === 0 || Math.sign(a) !== Math.sign(b) ? 0 : 1 / ((w1 / a + w2 / b) / (w1 + w2));
-    }
-  }
-  if (!closed) {
-    if (ends.kind !== 'default') {
-      fillLocalEnds(problem, m, m);
-    } else if (n === 2) {
-      for (let k = 0; k < d; k++) m[k] = m[d + k] = slope[k]!;
-    } else {
+  const { dimension: d, count: n } = problem;
+  return ruleTangents(
+    problem,
+    monotoneRule,
+    true,
+    ({ h, slope }, _in, m) => {
+      eachInteriorKnot(problem, (i, prev) => {
+        const w1 = 2 * h[i]! + h[prev]!;
+        const w2 = h[i]! + 2 * h[prev]!;
+        for (let k = 0; k < d; k++) {
+          const a = slope[prev * d + k]!;
+          const b = slope[i * d + k]!;
+          m[i * d + k] = a === 0 || b === 0 || Math.sign(a) !== Math.sign(b) ? 0 : 1 / ((w1 / a + w2 / b) / (w1 + w2));
+        }
+      });
+    },
+    // The default ends (n ≥ 3; two points give the chord): SciPy's one-sided slopes at the first and last knot.
+    ({ h, slope }, _in, m) => {
       const e = n - 1;
       for (let k = 0; k < d; k++) {
         m[k] = edgeSlope(h[0]!, h[1]!, slope[k]!, slope[d + k]!);
         m[e * d + k] = edgeSlope(h[e - 1]!, h[e - 2]!, slope[(e - 1) * d + k]!, slope[(e - 2) * d + k]!);
       }
-    }
-  }
-  return { inTangents: m, outTangents: m };
+    },
+  );
 }
 
 /**
@@ -100,6 +93,6 @@ export const monotoneRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 2,
   options: [],
-  ends: MONOTONE_ENDS,
+  ends: LOCAL_ENDS,
   tangents: (problem) => monotoneTangents(problem),
 };

@@ -17,9 +17,8 @@
  * @module
  */
 
-import { oneOf } from '../base/validate.ts';
 import { solveCyclicTridiagonal, solveTridiagonal } from '../math/tridiagonal.ts';
-import { chords } from './ends.ts';
+import { checkProblem, chords, eachInteriorKnot } from './kernel.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 
 const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'clamped', 'not-a-knot'];
@@ -32,7 +31,8 @@ const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'cl
  *
  * @param problem n ≥ 2 points (open or closed), strictly increasing knots (n, or n + 1 when closed), any dimension.
  * @returns C1 tangents: `inTangents` and `outTangents` are the same `Float64Array` of n·dimension values.
- * @throws RangeError for fewer than 2 points or an end kind other than the four above.
+ * @throws RangeError for fewer than 2 points, wrong array lengths, non-increasing knots or an end kind other than the
+ *   four above (`kernel.ts` `checkProblem`).
  * Degenerate input: two points give the straight chord (any open end but clamped); a closed pair gives the C2 loop
  * m = (h₀δ₁ + h₁δ₀)/(h₀ + h₁) at both knots. Coincident points are fine (the knots, not the points, must differ).
  * Cost O(n·dimension); the system is strictly diagonally dominant (natural, clamped, periodic) or has positive
@@ -45,24 +45,21 @@ const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'cl
  * // Float64Array [1.25, 0.5, -1], as scipy.interpolate.CubicSpline([0, 1, 3], [0, 1, 0], bc_type='natural')
  */
 export function naturalTangents(problem: TangentProblem): Tangents {
-  const { dimension: d, count: n, closed, ends } = problem;
-  if (n < 2) throw new RangeError(`points must hold at least 2 points for method 'natural', got ${n}`);
-  if (!closed) oneOf(ends.kind, "ends for method 'natural'", NATURAL_ENDS);
-  const segments = closed ? n : n - 1;
+  checkProblem(problem, naturalRule);
+  const { dimension: d, count: n, closed } = problem;
   const { h, slope } = chords(problem);
   const lower = new Float64Array(n);
   const diag = new Float64Array(n);
   const upper = new Float64Array(n);
   const m = new Float64Array(n * d); // right-hand sides, then the solution in place
-  for (let i = closed ? 0 : 1; i < segments; i++) {
-    const prev = (i - 1 + segments) % segments;
+  eachInteriorKnot(problem, (i, prev) => {
     const hp = h[prev]!;
     const hi = h[i]!;
     lower[i] = hi;
     diag[i] = 2 * (hp + hi);
     upper[i] = hp;
     for (let k = 0; k < d; k++) m[i * d + k] = 3 * (hi * slope[prev * d + k]! + hp * slope[i * d + k]!);
-  }
+  });
   if (closed) {
     solveCyclicTridiagonal(m, lower, diag, upper, m, d);
   } else {
