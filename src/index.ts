@@ -106,7 +106,7 @@ export {
   parseDocument,
   splineFromJSON,
 } from './hermite-document.ts';
-export { HermiteSegment, type HermiteSegmentInit } from './hermite-segment.ts';
+export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
 export {
