@@ -303,9 +303,7 @@ describe('import and export', () => {
     const seg = { ...current, mode: 'segment' as const };
     const code = typeScriptSnippet(seg).replace(/^import .*$/m, '');
     const rebuilt = new Function('HermiteSegment', `${code}\nreturn segment;`)(HermiteSegment) as HermiteSegment;
-    expect(Array.from(rebuilt.toBezier())).toEqual(
-      Array.from(builtSegment(seg.content.doc.segment).segment.toBezier()),
-    );
+    expect(Array.from(rebuilt.toBezier())).toEqual(Array.from(builtSegment(seg.content.doc.segment).toBezier()));
   });
 });
 

@@ -3,8 +3,8 @@
  * curve by its exact `nearest` point.
  * @module
  */
-import type { HermiteSpline } from 'hermite';
-import { built, builtSegment } from '../model/build.ts';
+import { HermiteSegment, type NearestResult } from 'hermite';
+import { built, builtSegment, type Curve } from '../model/build.ts';
 import type { Session } from '../model/types.ts';
 import { handleTip, isVisible, visibleHandles } from '../view/handles.ts';
 import { segmentControls } from '../view/scene-segment.ts';
@@ -41,7 +41,7 @@ export function hitTest(
     const bias: Record<string, number> = { p0: 1, p1: 1, r0: 0.5, r1: 0.5 };
     for (const [kind, at] of Object.entries(controls)) consider(at[0], at[1], { kind } as Target, bias[kind] ?? 0);
     if (best) return best;
-    return curveHit(builtSegment(s).spline, view, p, curveRadius);
+    return curveHit(builtSegment(s), view, p, curveRadius);
   }
   const model = session.content.doc.spline;
   const spline = built(model).spline;
@@ -62,11 +62,10 @@ export function hitTest(
   return curveHit(spline, view, p, curveRadius);
 }
 
-/** The curve's exact nearest point to `p` when it is within `radius` CSS pixels. */
-function curveHit(spline: HermiteSpline, view: Viewport, p: ScreenPoint, radius: number): Target | null {
+/** The curve's exact nearest point to `p` when it is within `radius` CSS pixels: the spline's u, a segment's t. */
+function curveHit(curve: Curve, view: Viewport, p: ScreenPoint, radius: number): Target | null {
   const w = screenToWorld(view, p);
-  const near = spline.nearest([w.x, w.y]);
-  return near.distance * view.scale <= radius
-    ? { kind: 'curve', u: near.u, x: near.point[0]!, y: near.point[1]! }
-    : null;
+  const near = curve.nearest([w.x, w.y]);
+  const u = curve instanceof HermiteSegment ? near.t : (near as NearestResult).u;
+  return near.distance * view.scale <= radius ? { kind: 'curve', u, x: near.point[0]!, y: near.point[1]! } : null;
 }

@@ -7,8 +7,7 @@ import { type ScreenPoint, screenToWorld } from '../view/viewport.ts';
 import type { EditorContext } from './context.ts';
 
 export function probeSegment(ctx: EditorContext, p: ScreenPoint): void {
-  const { spline } = builtSegment(ctx.store.content.doc.segment);
   const w = screenToWorld(ctx.renderer.viewport, p);
-  const near = spline.nearest([w.x, w.y]);
-  ctx.transient.probe = { x: near.point[0]!, y: near.point[1]!, t: near.u, caption: `t = ${near.u.toFixed(3)}` };
+  const near = builtSegment(ctx.store.content.doc.segment).nearest([w.x, w.y]);
+  ctx.transient.probe = { x: near.point[0]!, y: near.point[1]!, t: near.t, caption: `t = ${near.t.toFixed(3)}` };
 }

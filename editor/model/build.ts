@@ -151,28 +151,23 @@ export function currentR(model: SplineModel, i: number): { inR: Vec; outR: Vec }
   return knotR(b.spline, b.knots, model.knots.length, b.closed, i);
 }
 
-const segmentCache = new WeakMap<SegmentModel, { segment: HermiteSegment; spline: HermiteSpline }>();
+/** A curve the editor draws and measures: the spline, or segment mode's weighted segment (its t as the parameter). */
+export type Curve = HermiteSpline | HermiteSegment;
+
+const segmentCache = new WeakMap<SegmentModel, HermiteSegment>();
 
 /**
- * Segment mode's curve: the weighted `HermiteSegment`, and the same curve as a one-segment spline on knots [0, 1]
- * with tangents w·R0 and w·R1 (for nearest, length, curvature and drawing), memoized.
+ * Segment mode's curve, the weighted `HermiteSegment` P(t) = b1·P0 + b2·P1 + w·(b3·R0 + b4·R1), memoized; it draws
+ * and measures itself (`drawTo`, `nearest`, `length`, `curvature`, `bounds`, …).
  */
-export function builtSegment(model: SegmentModel): { segment: HermiteSegment; spline: HermiteSpline } {
-  let s = segmentCache.get(model);
-  if (!s) {
-    const { p0, p1, r0, r1, weight: w } = model;
-    const segment = new HermiteSegment({ p0, p1, r0, r1, weight: w });
-    const spline = new HermiteSpline({
-      points: [p0, p1],
-      tangents: [
-        [w * r0[0], w * r0[1]],
-        [w * r1[0], w * r1[1]],
-      ],
-    });
-    s = { segment, spline };
-    segmentCache.set(model, s);
+export function builtSegment(model: SegmentModel): HermiteSegment {
+  let segment = segmentCache.get(model);
+  if (!segment) {
+    const { p0, p1, r0, r1, weight } = model;
+    segment = new HermiteSegment({ p0, p1, r0, r1, weight });
+    segmentCache.set(model, segment);
   }
-  return s;
+  return segment;
 }
 
 /** The rules offered, with their menu names. */

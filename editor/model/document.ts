@@ -25,7 +25,7 @@ import {
   type HermiteDocument,
   type HermiteDocumentEntryInit,
   type HermiteDocumentJSON,
-  type HermiteSpline,
+  HermiteSpline,
   JSON_LIMITS,
   type JSONMeta,
   type JSONPrimitive,
@@ -35,7 +35,7 @@ import {
   type TangentMethod,
 } from 'hermite';
 import { animationToText, graphWindowToText, readAnimation, readGraphWindow } from './animation-meta.ts';
-import { built, builtSegment, ruleOptions, spacing } from './build.ts';
+import { built, ruleOptions, spacing } from './build.ts';
 import { newKnot } from './commands.ts';
 import { keySelection } from './track.ts';
 import {
@@ -145,8 +145,9 @@ function splineEntry(model: SplineModel): HermiteDocumentEntryInit | null {
   return { name: 'spline', spline: b.spline, interpolation: interpolationOf(model, b.alpha), meta };
 }
 
+/** The segment as its document stores it: the one-segment spline of P0, P1, R0, R1, with the weight in `meta`. */
 function segmentEntry(s: SegmentModel): HermiteDocumentEntryInit {
-  const { spline } = builtSegment({ ...s, weight: 1 });
+  const spline = new HermiteSpline({ points: [s.p0, s.p1], tangents: [s.r0, s.r1] });
   return {
     name: 'segment',
     spline,

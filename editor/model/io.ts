@@ -5,7 +5,7 @@
  * @module
  */
 import { fromSVGPath, type HermiteSpline, splineFromJSON } from 'hermite';
-import { built, builtSegment, RULE_NAMES, ruleOptions } from './build.ts';
+import { built, builtSegment, type Curve, RULE_NAMES, ruleOptions } from './build.ts';
 import { modelFromSpline, sessionFromJSON } from './document.ts';
 import type { SegmentModel, Session, SplineModel } from './types.ts';
 
@@ -92,19 +92,19 @@ export function importText(text: string, name: string, current: Session): Import
 
 // ---- Export -----------------------------------------------------------------------------------------------------
 
-/** The curve of the current mode: the spline, or the weighted segment as a one-segment spline. */
-export function currentCurve(session: Session): HermiteSpline | null {
+/** The curve of the current mode: the spline, or the weighted segment. */
+export function currentCurve(session: Session): Curve | null {
   const { doc } = session.content;
-  return session.mode === 'segment' ? builtSegment(doc.segment).spline : built(doc.spline).spline;
+  return session.mode === 'segment' ? builtSegment(doc.segment) : built(doc.spline).spline;
 }
 
 const xml = (s: string) =>
   s.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&apos;' })[c]!);
 
-/** A standalone SVG file whose one path is exactly `spline.toSVGPath()`, framed by the exact bounds. */
-export function svgFile(spline: HermiteSpline, title: string): string {
-  const d = spline.toSVGPath();
-  const { min, max } = spline.bounds();
+/** A standalone SVG file whose one path is exactly `curve.toSVGPath()`, framed by the exact bounds. */
+export function svgFile(curve: Curve, title: string): string {
+  const d = curve.toSVGPath();
+  const { min, max } = curve.bounds();
   const margin = Math.max(8, 0.05 * Math.max(max[0]! - min[0]!, max[1]! - min[1]!));
   const x = min[0]! - margin;
   const y = min[1]! - margin;

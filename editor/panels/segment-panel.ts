@@ -118,7 +118,7 @@ export class SegmentPanel {
       this.#buildRows(s.basis);
       this.#built = s.basis;
     }
-    const { segment } = builtSegment(s);
+    const segment = builtSegment(s);
     const values =
       s.basis === 'bezier'
         ? Array.from(segment.toBezier())

@@ -1,11 +1,14 @@
 /**
  * The curve and its overlays, drawn from the library's measurements: the exact curve (`drawTo`), the control
- * polygon (`segmentBezier`), a curvature comb (`sampleAt` and `curvatures`), arc-length ticks (`length`, `lengthAt`
- * at the visible segments' knots, then `parametersAtLengths`), and the constant-speed and parametric-speed dots
- * (`pointAtLength` against `point`). Segments outside the view are culled.
+ * polygon (`segmentBezier`), a curvature comb (`sampleAt` and `curvatures`; segment mode's from the segment's `point`,
+ * `derivative` and `curvature`), arc-length ticks (`length`, `lengthAt` at the visible segments' knots, then
+ * `parametersAtLengths`), and the constant-speed and parametric-speed dots (`pointAtLength` against `point`). A
+ * spline's segments outside the view are culled. The curve is a spline or segment mode's `HermiteSegment`, which
+ * measures itself with the same methods.
  * @module
  */
-import type { HermiteSpline } from 'hermite';
+import { HermiteSegment, type HermiteSpline } from 'hermite';
+import type { Curve } from '../model/build.ts';
 import { beziers } from './beziers.ts';
 import { haloText } from './glyphs.ts';
 import type { Palette } from './palette.ts';
@@ -16,7 +19,7 @@ export function strokeCurve(
   ctx: CanvasRenderingContext2D,
   ratio: number,
   view: Viewport,
-  spline: HermiteSpline,
+  curve: Curve,
   color: string,
   width: number,
   dash: number[] = [],
@@ -24,7 +27,7 @@ export function strokeCurve(
   ctx.save();
   ctx.setTransform(ratio * view.scale, 0, 0, ratio * view.scale, ratio * view.originX, ratio * view.originY);
   ctx.beginPath();
-  spline.drawTo(ctx);
+  curve.drawTo(ctx);
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
   ctx.lineWidth = width;
   ctx.strokeStyle = color;
@@ -114,6 +117,27 @@ function select(a: Float64Array, n: number, k: number): number {
   return a[k]!;
 }
 
+/** Grows the comb's scratch buffers to hold `most` teeth. */
+function combRoom(most: number): void {
+  if (combAbs.length < most) {
+    combUs = new Float64Array(most);
+    combPoints = new Float64Array(2 * most);
+    combSlopes = new Float64Array(2 * most);
+    combKappa = new Float64Array(most);
+    combTeeth = new Float64Array(5 * most);
+    combAbs = new Float64Array(most);
+  }
+}
+
+/** Teeth of one segment, from the length of its control hull (Bézier controls at `b[o…o+7]`) on screen. */
+function teethOf(b: Float64Array, o: number, scale: number): number {
+  const hull =
+    Math.hypot(b[o + 2]! - b[o]!, b[o + 3]! - b[o + 1]!) +
+    Math.hypot(b[o + 4]! - b[o + 2]!, b[o + 5]! - b[o + 3]!) +
+    Math.hypot(b[o + 6]! - b[o + 4]!, b[o + 7]! - b[o + 5]!);
+  return Math.max(1, Math.min(COMB_TEETH, Math.round((hull * scale) / COMB_PITCH)));
+}
+
 /**
  * The curvature comb: teeth along the normal, of length proportional to the curvature κ (the library's signed κ,
  * `curvatures`), pointing away from the centre of curvature, joined by their envelope. The teeth's parameters are
@@ -130,24 +154,11 @@ export function drawComb(
 ): void {
   const knots = spline.knots;
   const b = beziers(spline);
-  const most = (COMB_TEETH + 1) * segments.length;
-  if (combAbs.length < most) {
-    combUs = new Float64Array(most);
-    combPoints = new Float64Array(2 * most);
-    combSlopes = new Float64Array(2 * most);
-    combKappa = new Float64Array(most);
-    combTeeth = new Float64Array(5 * most);
-    combAbs = new Float64Array(most);
-  }
+  combRoom((COMB_TEETH + 1) * segments.length);
   let m = 0;
   for (let k = 0; k < segments.length; k++) {
     const i = segments[k]!;
-    const o = 8 * i;
-    const hull =
-      Math.hypot(b[o + 2]! - b[o]!, b[o + 3]! - b[o + 1]!) +
-      Math.hypot(b[o + 4]! - b[o + 2]!, b[o + 5]! - b[o + 3]!) +
-      Math.hypot(b[o + 6]! - b[o + 4]!, b[o + 7]! - b[o + 5]!);
-    const count = Math.max(1, Math.min(COMB_TEETH, Math.round((hull * view.scale) / COMB_PITCH)));
+    const count = teethOf(b, 8 * i, view.scale);
     const u0 = knots[i]!;
     const h = knots[i + 1]! - u0;
     for (let j = 0; j < count; j++) combUs[m++] = j === 0 ? u0 : u0 + (j / count) * h;
@@ -160,6 +171,35 @@ export function drawComb(
   spline.sampleAt(us, combPoints, 0);
   spline.sampleAt(us, combSlopes, 1);
   spline.curvatures(us, combKappa);
+  drawTeeth(ctx, view, m, pal);
+}
+
+/**
+ * Segment mode's comb: the teeth of {@link drawComb} at t = j/count, j = 0 … count (count from the segment's control
+ * hull, as for a spline segment), from the segment's own `point`, `derivative` and `curvature`.
+ */
+export function drawSegmentComb(
+  ctx: CanvasRenderingContext2D,
+  view: Viewport,
+  segment: HermiteSegment,
+  pal: Palette,
+): void {
+  const count = teethOf(segment.toBezier(), 0, view.scale);
+  combRoom(count + 1);
+  for (let j = 0; j <= count; j++) {
+    const t = j / count;
+    segment.point(t, combPoints.subarray(2 * j, 2 * j + 2));
+    segment.derivative(t, 1, combSlopes.subarray(2 * j, 2 * j + 2));
+    combKappa[j] = segment.curvature(t);
+  }
+  drawTeeth(ctx, view, count + 1, pal);
+}
+
+/**
+ * Draws the comb's first `m` teeth from the scratch buffers (points, first derivatives and κ per tooth), leaving out
+ * those with zero speed or infinite κ, scaled so that the 95th percentile of |κ| is {@link COMB_LENGTH} pixels.
+ */
+function drawTeeth(ctx: CanvasRenderingContext2D, view: Viewport, m: number, pal: Palette): void {
   let n = 0;
   for (let j = 0; j < m; j++) {
     const dx = combSlopes[2 * j]!;
@@ -229,12 +269,13 @@ let tickLengths = new Float64Array(0);
 let tickUs = new Float64Array(0);
 
 /**
- * The ticks s_j = j·step (0 ≤ s_j ≤ total) that fall on the `visible` segments (sorted; all when omitted): a tick
- * belongs to the segment whose arc-length span [s(u_i), s(u_{i+1})) holds it (the last segment also holds s = total).
- * Writes their indexes j and lengths s_j, increasing, into the scratch buffers and returns how many.
+ * The ticks s_j = j·step (0 ≤ s_j ≤ total) that fall on the `visible` segments of a spline (sorted; all when omitted,
+ * and always all of a segment): a tick belongs to the segment whose arc-length span [s(u_i), s(u_{i+1})) holds it (the
+ * last segment also holds s = total). Writes their indexes j and lengths s_j, increasing, into the scratch buffers and
+ * returns how many.
  */
 function visibleTicks(
-  spline: HermiteSpline,
+  curve: Curve,
   step: number,
   total: number,
   accuracy: number,
@@ -246,7 +287,7 @@ function visibleTicks(
     tickLengths = new Float64Array(most);
     tickUs = new Float64Array(most);
   }
-  if (visible === undefined) {
+  if (visible === undefined || curve instanceof HermiteSegment) {
     let n = 0;
     for (let j = 0; j * step <= total; j++, n++) {
       tickIndex[n] = j;
@@ -254,15 +295,15 @@ function visibleTicks(
     }
     return n;
   }
-  const knots = spline.knots;
-  const last = spline.segmentCount - 1;
+  const knots = curve.knots;
+  const last = curve.segmentCount - 1;
   let n = 0;
   let next = 0; // the first tick not yet placed
   let previous = -2; // the previous visible segment, and the arc length at its end
   let previousEnd = 0;
   for (const i of visible) {
-    const start = previous === i - 1 ? previousEnd : spline.lengthAt(knots[i]!, accuracy);
-    const end = i === last ? Number.POSITIVE_INFINITY : spline.lengthAt(knots[i + 1]!, accuracy);
+    const start = previous === i - 1 ? previousEnd : curve.lengthAt(knots[i]!, accuracy);
+    const end = i === last ? Number.POSITIVE_INFINITY : curve.lengthAt(knots[i + 1]!, accuracy);
     previous = i;
     previousEnd = end;
     let j = Math.max(next, Math.floor(start / step));
@@ -278,23 +319,23 @@ function visibleTicks(
 
 /**
  * Ticks every nice step of arc length s, a longer labelled one every fifth, and the total length at the end. Only the
- * ticks on `visible` segments (all when omitted) are placed; their parameters come from the library's
+ * ticks on a spline's `visible` segments (all when omitted) are placed; their parameters come from the library's
  * `parametersAtLengths`, in one monotone pass, within `overlayAccuracy` in arc length.
  */
 export function drawTicks(
   ctx: CanvasRenderingContext2D,
   view: Viewport,
-  spline: HermiteSpline,
+  curve: Curve,
   pal: Palette,
   visible?: readonly number[],
 ): void {
   const accuracy = overlayAccuracy(view);
-  const total = spline.length(accuracy);
+  const total = curve.length(accuracy);
   if (!(total > 0)) return;
   let step = niceStep(TICK_SPACING / view.scale);
   while (total / step > MAX_TICKS) step *= 2;
-  const n = visibleTicks(spline, step, total, accuracy, visible);
-  const us = spline.parametersAtLengths(tickLengths.subarray(0, n), tickUs, accuracy);
+  const n = visibleTicks(curve, step, total, accuracy, visible);
+  const us = curve.parametersAtLengths(tickLengths.subarray(0, n), tickUs, accuracy);
   const p = new Float64Array(2);
   const d = new Float64Array(2);
   const labels: [number, number, string][] = [];
@@ -302,8 +343,8 @@ export function drawTicks(
   for (let m = 0; m < n; m++) {
     const u = us[m]!;
     const j = tickIndex[m]!;
-    spline.point(u, p);
-    spline.derivative(u, 1, d);
+    curve.point(u, p);
+    curve.derivative(u, 1, d);
     const len = Math.hypot(d[0]!, d[1]!) || 1;
     const nx = -d[1]! / len;
     const ny = d[0]! / len;
@@ -323,7 +364,7 @@ export function drawTicks(
   ctx.textBaseline = 'middle';
   ctx.fillStyle = pal.ticks;
   for (const [x, y, text] of labels) ctx.fillText(text, x, y);
-  const end = spline.pointAtLength(total, p, accuracy); // the end point, exactly (the memoized table's accuracy)
+  const end = curve.pointAtLength(total, p, accuracy); // the end point, exactly (the memoized table's accuracy)
   const e = worldXYToScreen(view, end[0]!, end[1]!);
   haloText(ctx, `s = ${formatLength(total)}`, e.x + 10, e.y - 12, pal.ticks, pal, `600 11px ${pal.font}`, 'left');
 }
@@ -338,21 +379,22 @@ export const DOT_PERIOD = 6000;
 
 /**
  * The two dots at `time`: one at arc length s = f·L (`pointAtLength`, constant speed), one at u = u0 + f·(uN − u0)
- * (`point`, parametric speed), f the fraction of the lap. Where they part shows how uneven the parameter's speed is.
+ * (`point`, parametric speed), f the fraction of the lap; a segment's u is its t ∈ [0, 1]. Where they part shows how
+ * uneven the parameter's speed is.
  */
 export function drawDots(
   ctx: CanvasRenderingContext2D,
   view: Viewport,
-  spline: HermiteSpline,
+  curve: Curve,
   time: number,
   pal: Palette,
 ): void {
   const f = (time % DOT_PERIOD) / DOT_PERIOD;
   const accuracy = overlayAccuracy(view);
-  const total = spline.length(accuracy);
-  const [u0, uN] = spline.domain;
-  const a = spline.pointAtLength(f * total, undefined, accuracy);
-  const b = spline.point(u0 + f * (uN - u0));
+  const total = curve.length(accuracy);
+  const [u0, uN] = curve instanceof HermiteSegment ? [0, 1] : curve.domain;
+  const a = curve.pointAtLength(f * total, undefined, accuracy);
+  const b = curve.point(u0 + f * (uN - u0));
   const dot = (x: number, y: number, color: string, label: string, dy: number) => {
     const s = worldXYToScreen(view, x, y);
     ctx.beginPath();

@@ -4,8 +4,7 @@
  * Frames are coalesced with requestAnimationFrame; the time spent drawing each scene is recorded for the benchmark.
  * @module
  */
-import type { HermiteSpline } from 'hermite';
-import { built, builtSegment } from '../model/build.ts';
+import { built, builtSegment, type Curve } from '../model/build.ts';
 import { newKnot } from '../model/commands.ts';
 import type { Store } from '../model/store.ts';
 import type { ViewModel } from '../model/types.ts';
@@ -105,7 +104,7 @@ export class Renderer {
     const b = emptyBounds();
     if (session.mode === 'segment') {
       const s = session.content.doc.segment;
-      includeCurve(b, builtSegment(s).spline);
+      includeCurve(b, builtSegment(s));
       for (const p of Object.values(segmentControls(s, true))) includePoint(b, p[0], p[1]);
       return b;
     }
@@ -171,9 +170,7 @@ export class Renderer {
     const session = this.#store.session;
     const t = this.#transient();
     const curve =
-      session.mode === 'segment'
-        ? builtSegment(session.content.doc.segment).spline
-        : built(session.content.doc.spline).spline;
+      session.mode === 'segment' ? builtSegment(session.content.doc.segment) : built(session.content.doc.spline).spline;
     if (t.pen) {
       const to = worldXYToScreen(view, t.pen.to[0], t.pen.to[1]);
       if (t.pen.from) this.#penPreview(ctx, view, t.pen.from, t.pen.to);
@@ -270,8 +267,8 @@ export class Renderer {
 }
 
 /** Grows `b` by the curve's exact bounding box. */
-function includeCurve(b: WorldBounds, spline: HermiteSpline): void {
-  const { min, max } = spline.bounds();
+function includeCurve(b: WorldBounds, curve: Curve): void {
+  const { min, max } = curve.bounds();
   includePoint(b, min[0]!, min[1]!);
   includePoint(b, max[0]!, max[1]!);
 }

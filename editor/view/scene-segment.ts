@@ -8,7 +8,7 @@ import { arrowTip } from '../model/handle-tips.ts';
 import type { SegmentModel, Session } from '../model/types.ts';
 import { arrow, haloText, KNOT_RADIUS, knotPath } from './glyphs.ts';
 import { drawGrid } from './grid.ts';
-import { drawComb, drawTicks, strokeCurve } from './overlays.ts';
+import { drawSegmentComb, drawTicks, strokeCurve } from './overlays.ts';
 import type { Palette } from './palette.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
 
@@ -23,7 +23,7 @@ export function segmentControls(s: SegmentModel, all = false): Partial<Record<Se
     r1: [...arrowTip(s.p1, s.r1, s.handleScale)],
   };
   if (s.basis === 'bezier' || all) {
-    const b = builtSegment(s).segment.toBezier();
+    const b = builtSegment(s).toBezier();
     out.b1 = [b[2]!, b[3]!];
     out.b2 = [b[4]!, b[5]!];
   }
@@ -40,7 +40,7 @@ export function drawSegmentScene(
   const s = session.content.doc.segment;
   const { selection } = session.content;
   const ov = session.overlays;
-  const { segment, spline } = builtSegment(s);
+  const segment = builtSegment(s);
   if (ov.grid) drawGrid(ctx, ratio, view, pal);
   const sc = (x: number, y: number) => worldXYToScreen(view, x, y);
   const showBezier = s.basis === 'bezier';
@@ -56,9 +56,9 @@ export function drawSegmentScene(
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  strokeCurve(ctx, ratio, view, spline, pal.curve, 3);
-  if (ov.comb) drawComb(ctx, view, spline, [0], pal);
-  if (ov.ticks) drawTicks(ctx, view, spline, pal);
+  strokeCurve(ctx, ratio, view, segment, pal.curve, 3);
+  if (ov.comb) drawSegmentComb(ctx, view, segment, pal);
+  if (ov.ticks) drawTicks(ctx, view, segment, pal);
 
   const w = s.weight;
   const p0 = sc(s.p0[0], s.p0[1]);
