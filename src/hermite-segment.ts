@@ -67,7 +67,7 @@ function segmentData(g: Float64Array, dim: number, weight: number): SplineData {
   for (const c of data.coefficients) {
     if (!Number.isFinite(c)) {
       throw new RangeError(
-        `the segment overflows: P0, P1, w·R0 and w·R1 give a non-finite coefficient (${c}), too large for double precision`,
+        `the segment overflows: P0, P1, w·R0 and w·R1 give a non-finite coefficient (${c}), too large for doubles`,
       );
     }
   }
@@ -261,7 +261,8 @@ export class HermiteSegment {
    * Accuracy: the distance within a few ε of the segment's scale (max over coordinates of Σ|c_j|, its power
    * coefficients), ≤ 1e-12 on unit-scale data; `point` is P(t) and `distance` = |point − q| exactly as computed.
    * @param out a result to overwrite (its `point` a Float64Array of length ≥ dimension); allocated if omitted.
-   * @throws TypeError / RangeError naming `q` (or `q[k]`) for a wrong length or a non-finite coordinate, or `out.point`.
+   * @throws TypeError / RangeError naming `q` (or `q[k]`) for a wrong length or a non-finite coordinate, or
+   *   `out.point`.
    * @example
    * // The parabola (t, t²): the nearest point to (0, 1) is at t = 1/√2.
    * new HermiteSegment({ p0: [0, 0], p1: [1, 1], r0: [1, 0], r1: [1, 2] }).nearest([0, 1]);
@@ -277,11 +278,12 @@ export class HermiteSegment {
 
   /**
    * The exact axis-aligned bounds `{ min, max }` over t ∈ [0, 1]: per coordinate, the extremes of P0, P1 and P at
-   * the roots in (0, 1) of that coordinate's P′ (a quadratic; formulas.md F19), `HermiteSpline.bounds`. Every bound
-   * is attained by a computed point of the curve, within a few ulps of the true extreme. Units of the points.
+   * the roots in (0, 1) of that coordinate's P′ (a quadratic; docs/formulas.md F19), `HermiteSpline.bounds`. Every
+   * bound is attained by a computed point of the curve, within a few ulps of the true extreme. Units of the points.
    * Degenerate input: a constant segment gives min = max = P0.
    * @example
-   * new HermiteSegment({ p0: [0, 0], p1: [1, 0], r0: [0, 3], r1: [0, -3] }).bounds(); // { min: [0, 0], max: [1, 0.75] }
+   * new HermiteSegment({ p0: [0, 0], p1: [1, 0], r0: [0, 3], r1: [0, -3] }).bounds();
+   * // { min: [0, 0], max: [1, 0.75] }
    */
   bounds(): Bounds {
     return bounds(this.#measured());
@@ -304,7 +306,7 @@ export class HermiteSegment {
 
   /**
    * Draws the exact curve into a Canvas-2D-style sink (2D segments): `moveTo(P0)` and one
-   * `bezierCurveTo(B1, B2, P1)` with B1 = P0 + w·R0/3, B2 = P1 − w·R1/3 (formulas.md F2), the controls of
+   * `bezierCurveTo(B1, B2, P1)` with B1 = P0 + w·R0/3, B2 = P1 − w·R1/3 (docs/formulas.md F2), the controls of
    * {@link toBezier}; `HermiteSpline.drawTo`. A `CanvasRenderingContext2D` is a sink.
    * @throws RangeError if the dimension is not 2; TypeError if `sink` lacks a method.
    * @example

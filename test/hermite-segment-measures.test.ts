@@ -143,7 +143,7 @@ describe('analytic truth', () => {
 });
 
 describe('the same code as HermiteSpline on the same curve', () => {
-  it(`random weighted segments, 1-D to 3-D: every measure equals the one-segment spline's bit for bit (seed ${SEED})`, () => {
+  it(`random weighted segments, 1-D to 3-D: each measure is the one-segment spline's, bit for bit (seed ${SEED})`, () => {
     withSeed(SEED, () => {
       const r = rng(SEED);
       for (let trial = 0; trial < 30; trial++) {

@@ -17,8 +17,8 @@ import { beginLengthWalk, checkAccuracy } from './arc-length.ts';
  * `parameterAtLength` chooses it (the same walk, `arc-length-walk.ts`), so a target at a knot's table entry gives that
  * knot's u exactly; then safeguarded Newton with the exact derivative |dP/dt|, warm-started from the previous
  * target's t in the same segment (the increments integrated adaptively from there, as in `sampleByLength`). Because
- * the targets are non-decreasing the walk over the table and the segments is one monotone pass: O(count + segments) with no allocation per target,
- * typically one short GL-4 integral per target when targets are dense. Repeated targets cost nothing extra.
+ * the targets are non-decreasing the walk over the table and the segments is one monotone pass: O(count + segments)
+ * with no allocation per target, typically one short GL-4 integral per target when targets are dense. Repeated targets cost nothing extra.
  * @see `sampleByLength` (the same walk for evenly spaced targets); kurbo `ParamCurveArclen::inv_arclen`.
  * @param lengths arc lengths, length units: finite and non-decreasing (lengths[i] ≥ lengths[i − 1]); any values,
  *   clamped to [0, L].

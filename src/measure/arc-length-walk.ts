@@ -3,8 +3,8 @@
  * length s to its segment and local t (for `parameterAtLength`, `pointAtLength`, `sampleByLength` and
  * `parametersAtLengths`), and from a segment and t to s (for `lengthAt`).
  *
- * Knot convention (docs/design.md §4, as `point` takes u): the segment of s is the last one whose table entry (start) is
- * ≤ s, so s equal to the entry s(u_i) of an interior knot gives segment i, the one that starts there, at t = 0:
+ * Knot convention (docs/design.md §4, as `point` takes u): the segment of s is the last one whose table entry (start)
+ * is ≤ s, so s equal to the entry s(u_i) of an interior knot gives segment i, the one that starts there, at t = 0:
  * u_i and p_i exactly. s ≤ 0 gives the start of segment 0; s ≥ L the end of the last segment (t = 1). A run of
  * zero-length segments shares one entry; s equal to it gives the last segment of the run that starts there.
  * The error budget (the shares below) is the one `arc-length.ts` describes.

@@ -456,7 +456,7 @@ describe('invariants', () => {
   });
 });
 
-describe('the knot convention (DESIGN.md §4): at a knot, the segment that starts there; at L, the end', () => {
+describe('the knot convention (docs/design.md §4): at a knot, the segment that starts there; at L, the end', () => {
   // Constant speed 1 on two equal segments: both integrate to the same double x, so the table is exactly
   // [0, x, 2x] and the middle target of an odd-count sampleByLength, (2x·1)/2, is the knot's entry x exactly.
   const LINE = dataOf(new HermiteSpline({ points: [[0], [1], [2]], tangents: [[1], [1], [1]] }));

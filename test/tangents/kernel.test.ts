@@ -53,10 +53,9 @@ describe('checkProblem reads the rule', () => {
         const q = withProblem(p, { ends: { kind } });
         if (rule.ends.includes(kind)) expect(() => rule.tangents(q, {})).not.toThrow();
         else {
+          const allowed = rule.ends.map((e) => `'${e}'`).join(', ');
           expect(() => rule.tangents(q, {})).toThrow(
-            new RangeError(
-              `ends for method '${rule.method}' must be one of ${rule.ends.map((e) => `'${e}'`).join(', ')}, got "${kind}"`,
-            ),
+            new RangeError(`ends for method '${rule.method}' must be one of ${allowed}, got "${kind}"`),
           );
         }
       }
