@@ -107,7 +107,7 @@ export {
   splineFromJSON,
 } from './hermite-document.ts';
 export { HermiteSegment, type HermiteSegmentInit } from './hermite-segment.ts';
-export { MAX_GLTF_BYTES } from './io/glb.ts';
+export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
 export {
   DOCUMENT_FORMAT,
@@ -145,7 +145,7 @@ export {
   rotationMinimizingFrames,
 } from './sweep/frames.ts';
 export { FRENET_PARALLEL, frenetFrames } from './sweep/frenet.ts';
-export { MAX_GLB_BYTES, parseGLB, toGLB } from './sweep/glb-mesh.ts';
+export { parseGLB, toGLB } from './sweep/glb-mesh.ts';
 export { MAX_MESH_VERTICES, type Mesh } from './sweep/mesh.ts';
 export { formatFloat32, MAX_OBJ_LENGTH, parseOBJ, toOBJ } from './sweep/obj.ts';
 export { type CornerVectors, HermitePatch, type HermitePatchInit } from './sweep/patch.ts';

@@ -22,6 +22,7 @@
  */
 import { encodeBase64 } from '../io/base64.ts';
 import { writeGLB } from '../io/glb.ts';
+import { GLTF_GENERATOR, GLTFBuffer } from '../io/gltf-write.ts';
 import { Clip, parseTrackName, type TrackTarget } from './clip.ts';
 import { KeyframeTrack, trackData } from './keyframe-track.ts';
 import { DEFAULT_WEIGHT } from './track-options.ts';
@@ -50,51 +51,13 @@ export interface GLTFDocument {
   [property: string]: unknown;
 }
 
-/** The `generator` string written to `asset`. */
-export const GLTF_GENERATOR = 'hermite';
+export { GLTF_GENERATOR } from '../io/gltf-write.ts';
 
 interface Sampler {
   input: number;
   output: number;
   interpolation: 'LINEAR' | 'STEP' | 'CUBICSPLINE';
   extras?: unknown;
-}
-
-class BinaryBuilder {
-  readonly parts: Float32Array[] = [];
-  readonly views: { buffer: 0; byteOffset: number; byteLength: number }[] = [];
-  readonly accessors: Record<string, unknown>[] = [];
-  length = 0;
-
-  add(data: Float32Array, type: string, count: number, minmax = false): number {
-    this.views.push({ buffer: 0, byteOffset: this.length, byteLength: data.byteLength });
-    const accessor: Record<string, unknown> = { bufferView: this.views.length - 1, componentType: 5126, count, type };
-    if (minmax) {
-      const per = data.length / count;
-      const min = Array.from(data.subarray(0, per));
-      const max = min.slice();
-      for (let i = 0; i < data.length; i++) {
-        min[i % per] = Math.min(min[i % per]!, data[i]!);
-        max[i % per] = Math.max(max[i % per]!, data[i]!);
-      }
-      accessor.min = min;
-      accessor.max = max;
-    }
-    this.accessors.push(accessor);
-    this.parts.push(data);
-    this.length += data.byteLength;
-    return this.accessors.length - 1;
-  }
-
-  bytes(): Uint8Array {
-    const out = new Uint8Array(this.length);
-    let at = 0;
-    for (const p of this.parts) {
-      out.set(new Uint8Array(p.buffer, p.byteOffset, p.byteLength), at);
-      at += p.byteLength;
-    }
-    return out;
-  }
 }
 
 function float32(x: number, what: string): number {
@@ -129,7 +92,7 @@ function checkTarget(name: string, track: KeyframeTrack): TrackTarget {
 }
 
 /** Writes one track's sampler data into `bin`. */
-function sampler(name: string, track: KeyframeTrack, bin: BinaryBuilder): Sampler {
+function sampler(name: string, track: KeyframeTrack, bin: GLTFBuffer): Sampler {
   const where = `tracks["${name}"]`;
   const data = trackData(track);
   const { count: n, dimension: d, times, values, interpolation: interp } = data;
@@ -181,7 +144,7 @@ function sampler(name: string, track: KeyframeTrack, bin: BinaryBuilder): Sample
   const weights = track.kind !== 'rotation' && d !== 3;
   const type = track.kind === 'rotation' ? 'VEC4' : weights ? 'SCALAR' : 'VEC3';
   const result: Sampler = {
-    input: bin.add(input, 'SCALAR', n, true),
+    input: bin.add(input, 'SCALAR', n, { minmax: true }),
     output: bin.add(output, type, type === 'SCALAR' ? n * d * per : n * per),
     interpolation: cubic ? 'CUBICSPLINE' : seen.has(1) ? 'LINEAR' : 'STEP',
   };
@@ -221,7 +184,7 @@ export function exportGLTF(source: Clip | KeyframeTrack, options: ExportGLTFOpti
     throw new TypeError('exportGLTF needs a Clip or a KeyframeTrack');
   }
   if (entries.length === 0) throw new RangeError('the clip has no tracks; a glTF animation needs at least one channel');
-  const bin = new BinaryBuilder();
+  const bin = new GLTFBuffer();
   const nodes: Record<string, unknown>[] = [];
   const nodeIndex = new Map<string, number>();
   const meshes: Record<string, unknown>[] = [];
@@ -263,12 +226,12 @@ export function exportGLTF(source: Clip | KeyframeTrack, options: ExportGLTFOpti
 function addMorphMesh(
   node: Record<string, unknown>,
   meshes: Record<string, unknown>[],
-  bin: BinaryBuilder,
+  bin: GLTFBuffer,
   targets: number,
 ) {
   if (node.mesh !== undefined) throw new RangeError(`node "${String(node.name)}" has two weights tracks`);
-  const position = bin.add(Float32Array.of(0, 0, 0, 1, 0, 0, 0, 1, 0), 'VEC3', 3, true);
-  const zero = bin.add(new Float32Array(9), 'VEC3', 3, true);
+  const position = bin.add(Float32Array.of(0, 0, 0, 1, 0, 0, 0, 1, 0), 'VEC3', 3, { minmax: true });
+  const zero = bin.add(new Float32Array(9), 'VEC3', 3, { minmax: true });
   node.mesh = meshes.length;
   meshes.push({
     primitives: [

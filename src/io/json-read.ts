@@ -181,23 +181,26 @@ export class JSONReader {
     }
   }
 
-  /** Checks for a JSON object (not null, not an array). */
-  object(value: unknown, path: string): JSONObject {
+  /** Checks for a JSON object (not null, not an array); `expected` names it in the message. */
+  object(value: unknown, path: string, expected = 'an object'): JSONObject {
     if (value === null || typeof value !== 'object' || Array.isArray(value)) {
-      throw this.typeError(path, 'an object', value);
+      throw this.typeError(path, expected, value);
     }
     return value as JSONObject;
   }
 
-  /** Rejects forbidden keys, then any key not in `allowed` (own enumerable keys, by `Object.keys`). */
-  keys(obj: JSONObject, path: string, allowed: readonly string[]): void {
+  /**
+   * Rejects forbidden keys, then any key not in `allowed` (own enumerable keys, by `Object.keys`); `noun` names a key
+   * in the message (`'option'` for forms whose keys are constructor options, as `KeyframeTrack`'s).
+   */
+  keys(obj: JSONObject, path: string, allowed: readonly string[], noun = 'key'): void {
     const keys = Object.keys(obj);
     for (const key of keys) {
       if (FORBIDDEN_KEYS.includes(key)) throw this.rangeError(keyPath(path, key), 'is not allowed');
     }
     for (const key of keys) {
       if (!allowed.includes(key)) {
-        throw this.rangeError(keyPath(path, key), `is not a known key; expected one of ${allowed.join(', ')}`);
+        throw this.rangeError(keyPath(path, key), `is not a known ${noun}; expected one of ${allowed.join(', ')}`);
       }
     }
   }
@@ -215,13 +218,29 @@ export class JSONReader {
     return obj[key];
   }
 
-  /** Checks for an array of at most `max` elements (`what` names them in the message). */
-  array(value: unknown, path: string, max: number, what: string, limit: string): readonly unknown[] {
+  /**
+   * Checks for an array of at most `max` elements (`what` names them and `limit` the maximum in the message, e.g.
+   * `splines has 10001 splines, more than JSON_LIMITS.maxSplines = 10000`); no maximum by default.
+   */
+  array(value: unknown, path: string, max = Number.POSITIVE_INFINITY, what = '', limit = ''): readonly unknown[] {
     if (!Array.isArray(value)) throw this.typeError(path, 'an array', value);
-    if (value.length > max) {
-      throw this.rangeError(path, `has ${value.length} ${what}, more than ${limit} = ${max}`);
-    }
-    return value;
+    return this.#limit(value, path, max, what, limit);
+  }
+
+  /**
+   * As {@link JSONReader.array}, but also accepts what the constructors accept as an array: a typed array or an
+   * object with a numeric `length` (for forms whose values go on to a constructor, as `KeyframeTrack.fromJSON`'s).
+   */
+  arrayLike(value: unknown, path: string, max: number, what: string, limit: string): ArrayLike<unknown> {
+    const like =
+      typeof value === 'object' && value !== null && typeof (value as ArrayLike<unknown>).length === 'number';
+    if (!like) throw this.typeError(path, 'an array', value);
+    return this.#limit(value as ArrayLike<unknown>, path, max, what, limit);
+  }
+
+  #limit<T extends ArrayLike<unknown>>(list: T, path: string, max: number, what: string, limit: string): T {
+    if (list.length > max) throw this.rangeError(path, `has ${list.length} ${what}, more than ${limit} = ${max}`);
+    return list;
   }
 
   /** Checks for a finite number (TypeError for another kind, RangeError for ±Infinity or NaN). */
@@ -236,6 +255,15 @@ export class JSONReader {
     if (typeof value !== 'number') throw this.typeError(path, `an integer in [${lo}, ${hi}]`, value);
     if (!Number.isInteger(value) || value < lo || value > hi) {
       throw this.rangeError(path, `must be an integer in [${lo}, ${hi}], got ${describe(value)}`);
+    }
+    return value;
+  }
+
+  /** Checks for an index into the array `listName` of `length` elements (glTF's references between arrays). */
+  index(value: unknown, path: string, length: number, listName: string): number {
+    if (typeof value !== 'number') throw this.typeError(path, `an index into ${listName}`, value);
+    if (!Number.isInteger(value) || value < 0 || value >= length) {
+      throw this.rangeError(path, `= ${describe(value)} is not an index into ${listName} (length ${length})`);
     }
     return value;
   }
@@ -276,15 +304,28 @@ export class JSONReader {
 }
 
 /**
- * Parses JSON text for an importer: the length limit, a leading byte-order mark skipped, and `JSON.parse`'s
- * SyntaxError rethrown as a {@link HermiteJSONSyntaxError} with the character position.
- * @throws HermiteJSONRangeError beyond `JSON_LIMITS.maxLength`; HermiteJSONSyntaxError for malformed text.
+ * Parses JSON text for an importer — documents, splines, tracks and glTF alike: the length limit, a leading
+ * byte-order mark skipped, and `JSON.parse`'s SyntaxError rethrown as a {@link HermiteJSONSyntaxError} with the
+ * character position.
+ * @param root the input's name at the start of messages, e.g. `document` or `glTF text`.
+ * @param maxLength the most characters accepted, named `limit` in the message (default `JSON_LIMITS.maxLength`).
+ * @throws HermiteJSONRangeError beyond `maxLength`; HermiteJSONSyntaxError for malformed text.
+ * @example
+ * ```ts
+ * parseJSONText('{"a": [1, 2]}', 'document'); // { a: [1, 2] }
+ * parseJSONText('{"a": 1, ]', 'document');   // throws HermiteJSONSyntaxError, position 9
+ * ```
  */
-export function parseJSONText(text: string, root: string): unknown {
-  if (text.length > JSON_LIMITS.maxLength) {
+export function parseJSONText(
+  text: string,
+  root: string,
+  maxLength = JSON_LIMITS.maxLength,
+  limit = 'JSON_LIMITS.maxLength',
+): unknown {
+  if (text.length > maxLength) {
     throw new HermiteJSONRangeError(
       '',
-      `${root}: the JSON text has ${text.length} characters, more than JSON_LIMITS.maxLength = ${JSON_LIMITS.maxLength}`,
+      `${root}: the JSON text has ${text.length} characters, more than ${limit} = ${maxLength}`,
     );
   }
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;

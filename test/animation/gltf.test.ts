@@ -3,6 +3,7 @@ import { Clip } from '../../src/animation/clip.ts';
 import { exportGLTF, type GLTFDocument } from '../../src/animation/gltf-export.ts';
 import { importGLTF } from '../../src/animation/gltf-import.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
+import { HermiteJSONRangeError, HermiteJSONSyntaxError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import { gltfCubicSpline, randomTimes } from './helpers.ts';
@@ -269,7 +270,7 @@ describe('glTF errors', () => {
       TypeError,
       /GLB chunk 0 \(JSON\) is not valid UTF-8 at byte 1/,
     ],
-    ['broken JSON text', () => '{"asset": ', TypeError, /glTF text is not valid JSON/],
+    ['broken JSON text', () => '{"asset": ', SyntaxError, /^glTF text: the input is not valid JSON/],
     [
       'version 1.0',
       () =>
@@ -394,6 +395,36 @@ describe('glTF errors', () => {
     const value = input();
     expect(() => importGLTF(value as never)).toThrow(type);
     expect(() => importGLTF(value as never)).toThrow(message);
+  });
+
+  test('errors in the JSON are the strict reader’s: the class says which kind and `path` names the value', () => {
+    const bad = (edit: (doc: Json) => void) => {
+      try {
+        importGLTF(withJSON(edit));
+      } catch (e) {
+        return e;
+      }
+      throw new Error('expected an error');
+    };
+    const sampler = bad((d) => {
+      d.animations[0].channels[0].sampler = 99;
+    });
+    expect(sampler).toBeInstanceOf(HermiteJSONRangeError);
+    expect((sampler as HermiteJSONRangeError).path).toBe('animations[0].channels[0].sampler');
+    const target = bad((d) => {
+      d.animations[0].channels[0].target = 'node';
+    });
+    expect(target).toBeInstanceOf(HermiteJSONTypeError);
+    expect((target as HermiteJSONTypeError).path).toBe('animations[0].channels[0].target');
+    expect((target as Error).message).toBe('animations[0].channels[0].target must be an object, got "node"');
+    let syntax: unknown;
+    try {
+      importGLTF('{"asset": {}, ]');
+    } catch (e) {
+      syntax = e;
+    }
+    expect(syntax).toBeInstanceOf(HermiteJSONSyntaxError);
+    expect((syntax as HermiteJSONSyntaxError).position).toBe(14);
   });
 
   test('non-increasing input times are reported with the accessor and the key', () => {

@@ -168,9 +168,15 @@ describe('GLB', () => {
       f(b, new DataView(b.buffer));
       return b;
     };
-    expect(() => parseGLB(corrupt((b) => b.set([0x67, 0x6c, 0x54, 0x47], 0)))).toThrow(/GLB byte 0: magic/);
-    expect(() => parseGLB(corrupt((_, v) => v.setUint32(4, 1, true)))).toThrow(/GLB byte 4: version must be 2, got 1/);
-    expect(() => parseGLB(good.subarray(0, good.length - 4))).toThrow(/GLB byte 8: length says/);
+    expect(() => parseGLB(corrupt((b) => b.set([0x67, 0x6c, 0x54, 0x47], 0)))).toThrow(
+      /GLB magic is 0x47546c67, expected 0x46546c67/,
+    );
+    expect(() => parseGLB(corrupt((_, v) => v.setUint32(4, 1, true)))).toThrow(
+      /GLB version 1 is not supported; expected 2/,
+    );
+    expect(() => parseGLB(good.subarray(0, good.length - 4))).toThrow(
+      /GLB header length is \d+ bytes but \d+ bytes were given \(the file is truncated\)/,
+    );
     expect(() => parseGLB(new Uint8Array(8))).toThrow(/too short/);
     // Rewrite the JSON (same length, padded) to break one field at a time.
     const jsonLength = new DataView(good.buffer).getUint32(12, true);
@@ -193,16 +199,16 @@ describe('GLB', () => {
     };
     expect(() => parseGLB(withJson(() => {}))).not.toThrow();
     expect(() => parseGLB(withJson((g) => ((g.accessors as { count: number }[])[0]!.count = 99)))).toThrow(
-      /GLB accessors\[0\]: runs past the end of bufferViews\[0\]/,
+      /^accessors\[0\]: count 99 × stride 12 from byteOffset 0 needs 1188 bytes, but bufferViews\[0\]\.byteLength is 36$/,
     );
     expect(() => parseGLB(withJson((g) => ((g.accessors as { type: string }[])[1]!.type = 'VEC4')))).toThrow(
-      /GLB accessors\[1\].type: must be "VEC3"/,
+      /^accessors\[1\]\.type must be "VEC3" for meshes\[0\]\.primitives\[0\]\.attributes\.NORMAL, got "VEC4"$/,
     );
     expect(() => parseGLB(withJson((g) => ((g.buffers as { uri?: string }[])[0]!.uri = 'x.bin')))).toThrow(/external/);
     expect(() => parseGLB(withJson((g) => ((g.asset as { version: string }).version = '1.0')))).toThrow(
       /asset.version/,
     );
-    expect(() => parseGLB(withJson((g) => (g.meshes = [])))).toThrow(/meshes: must hold exactly 1 mesh, got 0/);
+    expect(() => parseGLB(withJson((g) => (g.meshes = [])))).toThrow(/^meshes must hold exactly 1 mesh, got 0$/);
     // An index out of range, in the BIN chunk.
     const bad = corrupt((b, v) => {
       const bin = 20 + jsonLength + 8;
@@ -210,7 +216,9 @@ describe('GLB', () => {
       v.setUint32(indexOffset + 8, 7, true);
       expect(b.length).toBeGreaterThan(indexOffset);
     });
-    expect(() => parseGLB(bad)).toThrow(/GLB meshes\[0\].primitives\[0\].indices: entry 2 = 7 is out of range/);
+    expect(() => parseGLB(bad)).toThrow(
+      /^meshes\[0\]\.primitives\[0\]\.indices entry 2 = 7 is out of range \(3 vertices\)$/,
+    );
     expect(() => parseGLB('glTF' as unknown as Uint8Array)).toThrow(TypeError);
   });
 });
