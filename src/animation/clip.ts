@@ -8,8 +8,9 @@
  * @module
  */
 import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { indexPath, JSONReader, keyPath } from '../io/json-read.ts';
 import { KeyframeTrack } from './keyframe-track.ts';
-import type { TrackJSON } from './track-json.ts';
+import { readFormEnvelope, type TrackJSON } from './track-json.ts';
 
 /** The glTF animation target paths, in the order of the glTF 2.0 specification. */
 export type TargetPath = 'translation' | 'rotation' | 'scale' | 'weights';
@@ -62,6 +63,8 @@ export interface ClipTrackJSON {
   /** The track's JSON form. */
   track: TrackJSON;
 }
+
+const CLIP_JSON_KEYS = ['format', 'version', 'name', 'duration', 'tracks'];
 
 /** The JSON form of a clip. */
 export interface ClipJSON {
@@ -170,25 +173,19 @@ export class Clip {
    * JSON path, e.g. `clip.tracks[2].track.times[3] …`).
    */
   static fromJSON(json: unknown, path = 'clip'): Clip {
-    if (typeof json !== 'object' || json === null || Array.isArray(json)) {
-      throw new TypeError(`${path} must be a clip JSON object, got ${describe(json)}`);
-    }
-    knownKeys(json, path, ['format', 'version', 'name', 'duration', 'tracks']);
-    const o = json as Record<string, unknown>;
-    if (o.format !== 'hermite-clip')
-      throw new RangeError(`${path}.format must be "hermite-clip", got ${describe(o.format)}`);
-    if (o.version !== 1) throw new RangeError(`${path}.version must be 1, got ${describe(o.version)}`);
-    if (!Array.isArray(o.tracks)) throw new TypeError(`${path}.tracks must be an array, got ${describe(o.tracks)}`);
-    const tracks = o.tracks.map((entry: unknown, i: number): [string, KeyframeTrack] => {
-      const at = `${path}.tracks[${i}]`;
-      if (typeof entry !== 'object' || entry === null) throw new TypeError(`${at} must be { name, track }`);
-      knownKeys(entry, at, ['name', 'track']);
-      const e = entry as { name?: unknown; track?: unknown };
-      if (typeof e.name !== 'string') throw new TypeError(`${at}.name must be a string, got ${describe(e.name)}`);
-      return [e.name, KeyframeTrack.fromJSON(e.track, `${at}.track`)];
+    const reader = new JSONReader('clip');
+    const o = readFormEnvelope(reader, json, path, 'clip', 'hermite-clip', 1, CLIP_JSON_KEYS);
+    const list = reader.array(reader.get(o, 'tracks'), keyPath(path, 'tracks'));
+    const tracks = list.map((entry, i): [string, KeyframeTrack] => {
+      const at = indexPath(keyPath(path, 'tracks'), i);
+      const e = reader.object(entry, at, '{ name, track }');
+      reader.keys(e, at, ['name', 'track'], 'option');
+      const name = reader.get(e, 'name');
+      if (typeof name !== 'string') throw reader.typeError(keyPath(at, 'name'), 'a string', name);
+      return [name, KeyframeTrack.fromJSON(reader.get(e, 'track'), keyPath(at, 'track'))];
     });
     try {
-      return new Clip({ name: o.name as string, duration: o.duration as number, tracks });
+      return new Clip({ name: reader.get(o, 'name') as string, duration: reader.get(o, 'duration') as number, tracks });
     } catch (error) {
       if (error instanceof Error) error.message = `${path}: ${error.message}`;
       throw error;

@@ -3,7 +3,8 @@
  * JSON's shortest decimal form), and its strict reader.
  * @module
  */
-import { arrayLike, describe, knownKeys } from '../base/validate.ts';
+import { describe } from '../base/validate.ts';
+import { type JSONObject, JSONReader, keyPath } from '../io/json-read.ts';
 import type { TrackData } from './track-eval.ts';
 import {
   INTERPOLATIONS,
@@ -105,27 +106,42 @@ export function trackToJSON(data: TrackData): TrackJSON {
 }
 
 /**
+ * Checks the envelope of a versioned JSON form of the animation layer (a track's or a clip's) with the strict JSON
+ * reader: an object, only the keys of `keys` (named options, as the constructors name them), `format` equal to
+ * `format` and `version` an integer in [1, `version`]. Errors carry the JSON `path`, which starts with `path` (the
+ * form's name, e.g. `track` or `clip.tracks[2].track`).
+ * @throws HermiteJSONTypeError / HermiteJSONRangeError, e.g. `track.version must be an integer in [1, 1], got 2`.
+ * @internal
+ */
+export function readFormEnvelope(
+  reader: JSONReader,
+  json: unknown,
+  path: string,
+  what: string,
+  format: string,
+  version: number,
+  keys: readonly string[],
+): JSONObject {
+  const obj = reader.object(json, path, `a ${what} JSON object`);
+  reader.keys(obj, path, keys, 'option');
+  const f = reader.get(obj, 'format');
+  if (f !== format) throw reader.rangeError(keyPath(path, 'format'), `must be "${format}", got ${describe(f)}`);
+  reader.integer(reader.get(obj, 'version'), keyPath(path, 'version'), 1, version);
+  return obj;
+}
+
+/**
  * Checks the envelope of a track's JSON form and returns the constructor options (the constructor checks the rest).
- * @throws TypeError / RangeError with the JSON path, e.g. `track.version must be …`.
+ * @throws HermiteJSONTypeError / HermiteJSONRangeError with the JSON path, e.g. `track.version must be …`.
  */
 export function parseTrackJSON(json: unknown, path: string): KeyframeTrackOptions {
-  if (typeof json !== 'object' || json === null || Array.isArray(json)) {
-    throw new TypeError(`${path} must be a keyframe-track JSON object, got ${describe(json)}`);
-  }
-  knownKeys(json, path, JSON_KEYS);
-  const o = json as Record<string, unknown>;
-  if (o.format !== TRACK_JSON_FORMAT) {
-    throw new RangeError(`${path}.format must be "${TRACK_JSON_FORMAT}", got ${describe(o.format)}`);
-  }
-  const v = o.version;
-  if (typeof v !== 'number' || !Number.isInteger(v) || v < 1 || v > TRACK_JSON_VERSION) {
-    throw new RangeError(`${path}.version must be an integer in [1, ${TRACK_JSON_VERSION}], got ${describe(v)}`);
-  }
-  const times = arrayLike(o.times, `${path}.times`);
-  if (times.length > MAX_TRACK_KEYS) {
-    throw new RangeError(`${path}.times holds ${times.length} keys, more than MAX_TRACK_KEYS = ${MAX_TRACK_KEYS}`);
-  }
+  const reader = new JSONReader('track');
+  const obj = readFormEnvelope(reader, json, path, 'keyframe-track', TRACK_JSON_FORMAT, TRACK_JSON_VERSION, JSON_KEYS);
+  reader.arrayLike(reader.get(obj, 'times'), keyPath(path, 'times'), MAX_TRACK_KEYS, 'keys', 'MAX_TRACK_KEYS');
   const options: Record<string, unknown> = {};
-  for (const key of JSON_KEYS.slice(2)) if (o[key] !== undefined) options[key] = o[key];
+  for (const key of JSON_KEYS.slice(2)) {
+    const value = reader.get(obj, key);
+    if (value !== undefined) options[key] = value;
+  }
   return options as unknown as KeyframeTrackOptions;
 }

@@ -1,10 +1,15 @@
 /**
- * The strict reader behind the JSON importers (`splineOptionsFromJSON`, `splineFromJSON`, `parseDocument`):
- * size limits, the error classes that carry a JSON path, and small checks for each kind of JSON value.
+ * The one strict reader of JSON input, behind every importer: documents and splines (`json.ts`,
+ * `json-document.ts`: `splineOptionsFromJSON`, `splineFromJSON`, `parseDocument`), keyframe tracks and clips
+ * (`animation/track-json.ts`, `animation/clip.ts`: `KeyframeTrack.fromJSON`, `Clip.fromJSON`) and glTF
+ * (`gltf-read.ts`, `animation/gltf-import.ts`, `sweep/glb-mesh.ts`: `importGLTF`, `parseGLB`): the one JSON text
+ * parser (`parseJSONText`: length limit, syntax errors with the position), size limits, the error classes that
+ * carry a JSON path, and small checks for each kind of JSON value.
  *
  * The reader walks the fixed schema, never the input's own shape, so its depth is bounded (document → entry →
- * spline → point → coordinate) whatever the input's nesting. It reads only the keys the schema knows, with
- * own-property checks, and never copies an input key onto an object.
+ * spline → point → coordinate) whatever the input's nesting; free-form values (document extensions,
+ * `json-value.ts`) are read to at most `JSON_LIMITS.maxExtensionDepth` levels. It reads only the keys the schema
+ * knows, with own-property checks, and never copies an input key onto an object.
  * @module
  */
 import { describe } from '../base/validate.ts';
