@@ -9,12 +9,12 @@ import {
   createDocumentOf,
   type DocumentEntryInit,
   type DocumentOf,
+  type DocumentOptions,
   documentJSONOf,
   type HermiteDocumentJSON,
   readDocumentJSON,
   splineDataFromJSON,
 } from './io/json-document.ts';
-import type { JSONMeta } from './io/json-entry.ts';
 import { HermiteSpline } from './spline.ts';
 
 /** One named spline of a document, as given to {@link createDocument}. */
@@ -52,7 +52,8 @@ export function splineFromJSON(json: unknown): HermiteSpline {
 /**
  * Reads a document — a parsed object, or JSON text of at most `JSON_LIMITS.maxLength` characters — strictly: every
  * key known, `format` `'hermite'` and `version` 1, names unique, each spline valid (as `splineFromJSON`), each
- * `interpolation` well-formed and applicable to its spline, each `meta` flat, and the limits of `JSON_LIMITS`.
+ * `interpolation` well-formed and applicable to its spline, each `meta` flat, each `extensions` object of plain JSON
+ * values under `namespace.name` names, and the limits of `JSON_LIMITS`.
  * @returns a frozen {@link HermiteDocument}.
  * @throws HermiteJSONTypeError (a wrong kind of value, a missing key) or HermiteJSONRangeError (a bad value, an
  *   unknown or forbidden key, an unknown format or version, a limit) whose `path` is the JSON path of the first
@@ -71,9 +72,11 @@ export function parseDocument(input: unknown): HermiteDocument {
 
 /**
  * Makes a document from named splines, validated as {@link parseDocument} validates a file (paths name
- * `entries[i]` and `options.meta`), so that every document made can be written and read back.
+ * `entries[i]`, `options.meta` and `options.extensions`), so that every document made can be written and read back.
+ * Entries may carry `meta` and `extensions` too; extension values are copied and frozen.
  * @param entries at most `JSON_LIMITS.maxSplines`, with unique names.
- * @param options `meta`: the document's own notes.
+ * @param options `meta`: the document's own notes (flat JSON primitives); `extensions`: its structured state, JSON
+ *   values by name (`namespace.name`, e.g. `{ 'myapp.guides': [{ x: 120 }] }`).
  * @throws HermiteJSONTypeError / HermiteJSONRangeError as {@link parseDocument}, e.g. for a duplicate name, a
  *   `spline` that is not a `HermiteSpline`, or a spline beyond the limits.
  * @example
@@ -85,7 +88,7 @@ export function parseDocument(input: unknown): HermiteDocument {
  */
 export function createDocument(
   entries: readonly HermiteDocumentEntryInit[],
-  options: { readonly meta?: JSONMeta } = {},
+  options: DocumentOptions = {},
 ): HermiteDocument {
   return createDocumentOf(entries, options);
 }

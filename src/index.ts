@@ -113,10 +113,13 @@ export {
   DOCUMENT_FORMAT,
   type DocumentEntryInit,
   type DocumentOf,
+  type DocumentOptions,
   type HermiteDocumentEntryJSON,
   type HermiteDocumentJSON,
+  type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
+  type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
 export {

@@ -2,11 +2,14 @@
  * Documents of several named splines, `'hermite'` version 1, as the editor saves and loads them, and
  * {@link splineFromJSON} for one spline. A document entry holds a name, the spline's own JSON form
  * ({@link SplineJSON}), and optionally the tangent rule that made it (`interpolation`, so an editor can
- * re-interpolate when a point moves) and a flat `meta` object of JSON primitives for the application's own notes.
+ * re-interpolate when a point moves), a flat `meta` object of JSON primitives for the application's own notes, and
+ * `extensions`, the application's structured state: JSON values under namespaced names (`json-value.ts`). The
+ * document itself has `meta` and `extensions` too.
  *
  * ```json
  * { "format": "hermite", "version": 1,
  *   "meta": { "title": "Cursive e", "activeSpline": "stroke" },
+ *   "extensions": { "myapp.guides": [{ "x": 120, "label": "baseline" }] },
  *   "splines": [
  *     { "name": "stroke",
  *       "spline": { "format": "hermite-spline", "version": 1, "dimension": 2, "closed": false,
@@ -15,10 +18,12 @@
  *       "interpolation": { "method": "cardinal", "tension": 0.5 },
  *       "meta": { "color": "#0a7", "locked": false } } ] }
  * ```
- * Every key is known: a document has `format`, `version`, `splines` and optional `meta`; an entry has `name`,
- * `spline` and optional `interpolation` and `meta`. Anything else — `__proto__`, `constructor` and `prototype`
- * included — is rejected with its JSON path, before any value is used. The reader's depth is fixed by this schema, so
- * no input nesting makes it recurse. Limits: `JSON_LIMITS`.
+ * Every key is known: a document has `format`, `version`, `splines` and optional `meta` and `extensions`; an entry
+ * has `name`, `spline` and optional `interpolation`, `meta` and `extensions`. Anything else — `__proto__`,
+ * `constructor` and `prototype` included — is rejected with its JSON path, before any value is used. The reader's
+ * depth is fixed by this schema (extension values: at most `JSON_LIMITS.maxExtensionDepth` levels), so no input
+ * nesting makes it recurse further. Limits: `JSON_LIMITS`. `extensions` were added to version 1 without a new
+ * version: a document without them is what it was, and one with them is refused by readers older than the slot.
  *
  * This reader returns data: each spline is built by a `wrap` function that the facade gives (`HermiteSpline`'s),
  * and a spline given to the writers is read back with {@link splineDataOf}. The public functions live beside the
@@ -40,9 +45,11 @@ import {
   splineToJSON,
 } from './json.ts';
 import { type JSONMeta, readInterpolation, readMeta, type SplineInterpolation } from './json-entry.ts';
-import { indexPath, JSON_LIMITS, JSONReader, keyPath, parseJSONText } from './json-read.ts';
+import { indexPath, JSON_LIMITS, type JSONObject, JSONReader, keyPath, parseJSONText } from './json-read.ts';
+import { type JSONExtensions, readExtensions } from './json-value.ts';
 
 export type { JSONMeta, JSONPrimitive, SplineInterpolation } from './json-entry.ts';
+export type { JSONExtensions, JSONValue } from './json-value.ts';
 
 /** The `format` of a document. */
 export const DOCUMENT_FORMAT = 'hermite';
@@ -57,6 +64,8 @@ export interface DocumentEntryInit<S extends SplineHandle> {
   readonly interpolation?: SplineInterpolation;
   /** The application's notes. */
   readonly meta?: JSONMeta;
+  /** The application's structured state for this entry, by extension name. */
+  readonly extensions?: JSONExtensions;
 }
 
 /**
@@ -70,6 +79,8 @@ export interface DocumentOf<S extends SplineHandle> {
   readonly version: typeof JSON_VERSION;
   /** The document's own notes. */
   readonly meta?: JSONMeta;
+  /** The application's structured state, by extension name. */
+  readonly extensions?: JSONExtensions;
   /** The splines, in order; names are unique. */
   readonly splines: readonly DocumentEntryInit<S>[];
 }
@@ -84,6 +95,16 @@ export interface HermiteDocumentEntryJSON {
   readonly interpolation?: SplineInterpolation;
   /** The application's notes. */
   readonly meta?: JSONMeta;
+  /** The application's structured state for this entry, by extension name. */
+  readonly extensions?: JSONExtensions;
+}
+
+/** The options of `createDocument`: the document's own `meta` and `extensions`. */
+export interface DocumentOptions {
+  /** The document's notes (flat JSON primitives). */
+  readonly meta?: JSONMeta;
+  /** The application's structured state, by extension name (`namespace.name`). */
+  readonly extensions?: JSONExtensions;
 }
 
 /** A document as JSON, `'hermite'` version 1 (see the module comment for an example). */
@@ -94,12 +115,30 @@ export interface HermiteDocumentJSON {
   readonly version: typeof JSON_VERSION;
   /** The document's own notes. */
   readonly meta?: JSONMeta;
+  /** The application's structured state, by extension name. */
+  readonly extensions?: JSONExtensions;
   /** The splines, at most `JSON_LIMITS.maxSplines`. */
   readonly splines: readonly HermiteDocumentEntryJSON[];
 }
 
-const DOCUMENT_KEYS = ['format', 'version', 'meta', 'splines'];
-const ENTRY_KEYS = ['name', 'spline', 'interpolation', 'meta'];
+const DOCUMENT_KEYS = ['format', 'version', 'meta', 'extensions', 'splines'];
+const ENTRY_KEYS = ['name', 'spline', 'interpolation', 'meta', 'extensions'];
+
+/** The document's or an entry's optional `meta` and `extensions` at `path`, read (frozen), the absent ones omitted. */
+function readNotes(
+  reader: JSONReader,
+  obj: JSONObject,
+  path: string,
+): { readonly meta?: JSONMeta; readonly extensions?: JSONExtensions } {
+  const meta = reader.get(obj, 'meta');
+  const extensions = reader.get(obj, 'extensions');
+  return {
+    ...(meta === undefined ? {} : { meta: readMeta(reader, meta, keyPath(path, 'meta')) }),
+    ...(extensions === undefined
+      ? {}
+      : { extensions: readExtensions(reader, extensions, keyPath(path, 'extensions')) }),
+  };
+}
 const SPLINE_PATH = /^(?:points|tangents|inTangents|outTangents|knots)(?:\[\d+\])*/;
 
 function formatHint(format: string): string {
@@ -167,7 +206,6 @@ function readEntries<S extends SplineHandle>(
       spline = s as S;
     }
     const interpolation = reader.get(obj, 'interpolation');
-    const meta = reader.get(obj, 'meta');
     entries.push(
       Object.freeze({
         name,
@@ -175,7 +213,7 @@ function readEntries<S extends SplineHandle>(
         ...(interpolation === undefined
           ? {}
           : { interpolation: readInterpolation(reader, interpolation, keyPath(at, 'interpolation'), data) }),
-        ...(meta === undefined ? {} : { meta: readMeta(reader, meta, keyPath(at, 'meta')) }),
+        ...readNotes(reader, obj, at),
       }),
     );
   }
@@ -183,15 +221,10 @@ function readEntries<S extends SplineHandle>(
 }
 
 function makeDocument<S extends SplineHandle>(
-  meta: JSONMeta | undefined,
+  notes: { readonly meta?: JSONMeta; readonly extensions?: JSONExtensions },
   splines: readonly DocumentEntryInit<S>[],
 ): DocumentOf<S> {
-  return Object.freeze({
-    format: DOCUMENT_FORMAT,
-    version: JSON_VERSION,
-    ...(meta === undefined ? {} : { meta }),
-    splines,
-  });
+  return Object.freeze({ format: DOCUMENT_FORMAT, version: JSON_VERSION, ...notes, splines });
 }
 
 /** Reads a whole document (JSON form when `wrap` is given, else a document of facade splines) at the root. */
@@ -200,8 +233,7 @@ function readDocument<S extends SplineHandle>(reader: JSONReader, value: unknown
   reader.header(obj, '', DOCUMENT_FORMAT, JSON_VERSION, formatHint);
   reader.keys(obj, '', DOCUMENT_KEYS);
   const splines = readEntries(reader, reader.required(obj, '', 'splines', 'an array of entries'), 'splines', wrap);
-  const meta = reader.get(obj, 'meta');
-  return makeDocument(meta === undefined ? undefined : readMeta(reader, meta, 'meta'), splines);
+  return makeDocument(readNotes(reader, obj, ''), splines);
 }
 
 /** `splineFromJSON` below the facade: the validated data of one spline's JSON form (an object or JSON text). */
@@ -219,14 +251,13 @@ export function readDocumentJSON<S extends SplineHandle>(input: unknown, wrap: (
 /** `createDocument` below the facade: validates entries of facade splines into a frozen document. */
 export function createDocumentOf<S extends SplineHandle>(
   entries: readonly DocumentEntryInit<S>[],
-  options: { readonly meta?: JSONMeta } = {},
+  options: DocumentOptions = {},
 ): DocumentOf<S> {
   const reader = new JSONReader('entries');
   const opts = reader.object(options, 'options');
-  reader.keys(opts, 'options', ['meta']);
-  const meta = reader.get(opts, 'meta');
+  reader.keys(opts, 'options', ['meta', 'extensions']);
   const splines = readEntries<S>(reader, entries, 'entries', undefined);
-  return makeDocument(meta === undefined ? undefined : readMeta(reader, meta, 'options.meta'), splines);
+  return makeDocument(readNotes(reader, opts, 'options'), splines);
 }
 
 /** `documentToJSON` below the facade: validates a document of facade splines and writes its JSON form. */
@@ -236,11 +267,13 @@ export function documentJSONOf<S extends SplineHandle>(doc: DocumentOf<S>): Herm
     format: DOCUMENT_FORMAT,
     version: JSON_VERSION,
     ...(valid.meta === undefined ? {} : { meta: valid.meta }),
+    ...(valid.extensions === undefined ? {} : { extensions: valid.extensions }),
     splines: valid.splines.map((e) => ({
       name: e.name,
       spline: splineToJSON(splineDataOf(e.spline)!),
       ...(e.interpolation === undefined ? {} : { interpolation: e.interpolation }),
       ...(e.meta === undefined ? {} : { meta: e.meta }),
+      ...(e.extensions === undefined ? {} : { extensions: e.extensions }),
     })),
   };
 }

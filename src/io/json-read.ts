@@ -37,6 +37,21 @@ export interface JSONLimits {
   readonly maxMetaKeyLength: number;
   /** Characters of one `meta` string value: 10,000. */
   readonly maxMetaStringLength: number;
+  /** Names in one `extensions` object (of the document or of an entry): 100. */
+  readonly maxExtensions: number;
+  /** Characters of an extension name (`namespace.name`): 100. */
+  readonly maxExtensionNameLength: number;
+  /** Levels of arrays and objects nested in one extension value: 32 (a number alone is 0, `[[1]]` is 2). */
+  readonly maxExtensionDepth: number;
+  /**
+   * JSON values — each null, boolean, number, string, array and object — in all the extensions of one document:
+   * 2²⁰ = 1,048,576, counted before they are read.
+   */
+  readonly maxExtensionValues: number;
+  /** Characters of an object key inside an extension value: 1,000. */
+  readonly maxExtensionKeyLength: number;
+  /** Characters of one string inside an extension value: 2²⁰ = 1,048,576. */
+  readonly maxExtensionStringLength: number;
 }
 
 /**
@@ -58,6 +73,12 @@ export const JSON_LIMITS: JSONLimits = Object.freeze({
   maxMetaKeys: 100,
   maxMetaKeyLength: 100,
   maxMetaStringLength: 10_000,
+  maxExtensions: 100,
+  maxExtensionNameLength: 100,
+  maxExtensionDepth: 32,
+  maxExtensionValues: 1 << 20,
+  maxExtensionKeyLength: 1000,
+  maxExtensionStringLength: 1 << 20,
 });
 
 /**
@@ -155,6 +176,7 @@ export class JSONReader {
   /** The name of the root in messages, e.g. `document`. */
   readonly root: string;
   #numbers = 0;
+  #values = 0;
 
   constructor(root: string) {
     this.root = root;
@@ -182,6 +204,17 @@ export class JSONReader {
       throw this.rangeError(
         path,
         `takes the input past JSON_LIMITS.maxNumbers = ${JSON_LIMITS.maxNumbers} numbers (points, tangents, knots and interpolation values together)`,
+      );
+    }
+  }
+
+  /** Counts `count` more values of extensions against `JSON_LIMITS.maxExtensionValues`. */
+  spendValues(count: number, path: string): void {
+    this.#values += count;
+    if (this.#values > JSON_LIMITS.maxExtensionValues) {
+      throw this.rangeError(
+        path,
+        `takes the input past JSON_LIMITS.maxExtensionValues = ${JSON_LIMITS.maxExtensionValues} values in extensions`,
       );
     }
   }

@@ -651,7 +651,7 @@ describe('document validation errors name the JSON path', () => {
       { ...documentWith([]), layers: [] },
       HermiteJSONRangeError,
       'layers',
-      /^layers is not a known key; expected one of format, version, meta, splines$/,
+      /^layers is not a known key; expected one of format, version, meta, extensions, splines$/,
     ],
     ['no splines', { format: 'hermite', version: 1 }, HermiteJSONTypeError, 'splines', /^splines is required/],
     [
@@ -673,7 +673,7 @@ describe('document validation errors name the JSON path', () => {
       docWithThird({ color: 1 }),
       HermiteJSONRangeError,
       'splines[2].color',
-      /expected one of name, spline, interpolation, meta$/,
+      /expected one of name, spline, interpolation, meta, extensions$/,
     ],
     [
       'no name',
@@ -1075,7 +1075,7 @@ describe('createDocument and documentToJSON validate their input', () => {
       () => createDocument([], { title: 'x' } as never),
       HermiteJSONRangeError,
       'options.title',
-      /is not a known key; expected one of meta$/,
+      /is not a known key; expected one of meta, extensions$/,
     ],
     [
       'bad options.meta',
