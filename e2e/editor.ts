@@ -108,6 +108,12 @@ export function metaOf(doc: HermiteDocumentJSON, name: string) {
   return doc.splines.find((e) => e.name === name)?.meta ?? {};
 }
 
+/** The knot state the editor keeps in the spline entry's `editor.knots` extension. */
+export function knotStateOf(doc: HermiteDocumentJSON): { modes: string; handles: object; z?: number[]; tcb?: object } {
+  const state = doc.splines.find((e) => e.name === 'spline')?.extensions?.['editor.knots'];
+  return (state ?? { modes: '', handles: {} }) as { modes: string; handles: object; z?: number[]; tcb?: object };
+}
+
 export function toClient(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
   return page.evaluate(([x, y]) => window.__hermite!.worldToClient(x!, y!), [x, y]);
 }

@@ -212,8 +212,8 @@ describe('document meta', () => {
     expect(() => readAnimation('{', undefined)).toThrow(SyntaxError);
     // A bad document is refused as a whole: the caller keeps its current session.
     const text = JSON.parse(serialize(exampleSession()));
-    text.meta.anim = '[]';
-    expect(() => sessionFromJSON(text, exampleSession())).toThrow('meta.anim must be an object');
+    text.extensions['editor.animation'] = [];
+    expect(() => sessionFromJSON(text, exampleSession())).toThrow('extensions["editor.animation"] must be an object');
   });
 
   test('wrap modes: per channel, undoable, saved; they shape the curve outside the keys and the end tangents', () => {

@@ -7,7 +7,7 @@
 import { type HermiteDocumentJSON, importGLTF } from 'hermite';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, expect, test } from 'vitest';
-import { readAnimation } from '../editor/model/animation-meta.ts';
+import { readAnimationJSON } from '../editor/model/animation-meta.ts';
 import { buildTrack, easingTrack, keyHandles } from '../editor/model/track.ts';
 import type { Animation, Channel } from '../editor/model/types.ts';
 import { drag, expectNoProblems, type Harness, openEditor, shot, snapshot, startHarness, waitSaved } from './editor.ts';
@@ -20,12 +20,9 @@ afterAll(async () => {
   await h?.close();
 });
 
-/** The animation of a snapshot (document meta `anim`, maybe continued in `anim.1`, …). */
+/** The animation of a snapshot (the document extension `editor.animation`). */
 function animationOf(doc: HermiteDocumentJSON): Animation {
-  const meta = doc.meta ?? {};
-  let text = String(meta.anim);
-  for (let i = 1; typeof meta[`anim.${i}`] === 'string'; i++) text += meta[`anim.${i}`];
-  return readAnimation(text, undefined);
+  return readAnimationJSON(doc.extensions?.['editor.animation'], 'extensions["editor.animation"]');
 }
 
 async function anim(page: Page): Promise<Animation> {

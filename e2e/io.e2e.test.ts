@@ -7,6 +7,8 @@ import { readFile } from 'node:fs/promises';
 import { fromSVGPath, HermiteSpline, parseDocument } from 'hermite';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, expect, test } from 'vitest';
+import { sessionFromJSON, toJSONDocument } from '../editor/model/document.ts';
+import { exampleSession } from '../editor/model/example.ts';
 import {
   drag,
   drawnPath,
@@ -50,6 +52,23 @@ async function download(page: Page, menuItem: string): Promise<{ name: string; d
   const d = await waiting;
   const path = await d.path();
   return { name: d.suggestedFilename(), data: await readFile(path) };
+}
+
+/** The text of the editor's IndexedDB record `key` (`autosave`, `unopened`), or null. */
+function storedText(page: Page, key: string): Promise<string | null> {
+  return page.evaluate(
+    (key) =>
+      new Promise<string | null>((resolve, reject) => {
+        const open = indexedDB.open('hermite-editor', 1);
+        open.onerror = () => reject(open.error);
+        open.onsuccess = () => {
+          const get = open.result.transaction('documents').objectStore('documents').get(key);
+          get.onsuccess = () => resolve(get.result?.text ?? null);
+          get.onerror = () => reject(get.error);
+        };
+      }),
+    key,
+  );
 }
 
 /** Edits the document, the view and the selection, so a reload has something to restore. */
@@ -117,6 +136,59 @@ test('without IndexedDB the autosave falls back to localStorage and still restor
   await page.reload();
   await waitReady(page);
   expect(await snapshot(page)).toEqual(before);
+  await context.close();
+});
+
+test('an autosave of the previous format (app version 1, chunked meta strings) is restored, then saved as version 2', async () => {
+  const fixture = (name: string) => readFile(new URL(`../test/fixtures/editor/${name}`, import.meta.url), 'utf8');
+  const v1 = await fixture('editor-v1.hermite.json');
+  const expected = toJSONDocument(sessionFromJSON(v1, exampleSession()));
+  const context = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  // The editor of version 1 left this in localStorage (once: the script runs again on reload).
+  await context.addInitScript((text) => {
+    if (sessionStorage.getItem('seeded')) return;
+    sessionStorage.setItem('seeded', '1');
+    localStorage.setItem('hermite-editor:autosave', JSON.stringify({ savedAt: Date.now(), text }));
+  }, v1);
+  const page = await context.newPage();
+  await page.goto(h.app.url);
+  await waitReady(page);
+  await expect.poll(() => page.textContent('#status')).toBe('Restored your last session.');
+  expect(await snapshot(page)).toEqual(expected);
+  expect(await page.getAttribute('#editor', 'data-mode')).toBe('graph');
+  // An edit is saved in the new form, and a reload restores it.
+  await page.click('#mode-segment');
+  await page.fill('#weight', '1.75');
+  await page.locator('#weight').dispatchEvent('input');
+  await waitSaved(page);
+  const edited = await snapshot(page);
+  expect(edited.meta?.appVersion).toBe(2);
+  expect(edited.meta?.mode).toBe('segment');
+  expect(edited.extensions).toEqual(expected.extensions);
+  await page.reload();
+  await waitReady(page);
+  expect(await snapshot(page)).toEqual(edited);
+  // The newest copy (IndexedDB; the older localStorage copy is not read any more) is in the new form.
+  expect(JSON.parse((await storedText(page, 'autosave'))!).meta.appVersion).toBe(2);
+  await context.close();
+});
+
+test('a saved document that cannot be opened is kept aside before the next autosave replaces it', async () => {
+  const bad = '{"format":"hermite","version":9,"splines":[]}';
+  const context = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await context.addInitScript((text) => {
+    if (sessionStorage.getItem('seeded')) return;
+    sessionStorage.setItem('seeded', '1');
+    localStorage.setItem('hermite-editor:autosave', JSON.stringify({ savedAt: Date.now(), text }));
+  }, bad);
+  const page = await context.newPage();
+  await page.goto(h.app.url);
+  await waitReady(page);
+  await expect.poll(() => page.textContent('#status')).toContain('The saved document could not be opened');
+  await edit(page);
+  await waitSaved(page);
+  expect(JSON.parse((await storedText(page, 'autosave'))!).meta.app).toBe('hermite-editor');
+  expect(await storedText(page, 'unopened')).toBe(bad);
   await context.close();
 });
 

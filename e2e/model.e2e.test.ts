@@ -2,6 +2,7 @@
  * The editor's model, checked in Node (no browser): undo history, commands, the document round trip, import and
  * export text. It lives in the e2e project because the unit project only collects test/**; it needs no page.
  */
+import { readFileSync } from 'node:fs';
 import { fromSVGPath, HermiteSegment, HermiteSpline, parseDocument, splineFromJSON, TANGENT_METHODS } from 'hermite';
 import { describe, expect, test } from 'vitest';
 import { built, builtSegment } from '../editor/model/build.ts';
@@ -19,7 +20,7 @@ import {
   setRule,
   setWeight,
 } from '../editor/model/commands.ts';
-import { serialize, sessionFromJSON, toJSONDocument } from '../editor/model/document.ts';
+import { APP_VERSION, serialize, sessionFromJSON, toJSONDocument } from '../editor/model/document.ts';
 import { EXAMPLE_CORNER, exampleSession } from '../editor/model/example.ts';
 import { HISTORY_LIMIT, History } from '../editor/model/history.ts';
 import { importText, svgFile, typeScriptSnippet } from '../editor/model/io.ts';
@@ -256,6 +257,89 @@ describe('the document', () => {
   });
 });
 
+describe('documents saved before document extensions (app version 1)', () => {
+  const fixture = (name: string) => readFileSync(new URL(`../test/fixtures/editor/${name}`, import.meta.url), 'utf8');
+  // Saved by the editor of app version 1 (every structured part as chunked text in meta: anim and handles are
+  // continued in anim.1 and handles.1), with the session that editor opened it as.
+  const v1 = fixture('editor-v1.hermite.json');
+  const opened: Session = JSON.parse(fixture('editor-v1.session.json'));
+
+  test('an old document opens as the editor that saved it opened it, and is saved again as version 2', () => {
+    const meta = JSON.parse(v1).meta;
+    expect(meta.appVersion).toBe(1);
+    expect(typeof meta['anim.1']).toBe('string');
+    const session = sessionFromJSON(v1, exampleSession());
+    expect(session).toEqual(opened);
+    const text = serialize(session);
+    const json = JSON.parse(text);
+    expect(json.meta.appVersion).toBe(APP_VERSION);
+    expect(Object.keys(json.meta).some((k) => /^(anim|track|graphWindow)(\.\d+)?$/.test(k))).toBe(false);
+    expect(Object.keys(json.splines[0].meta)).toEqual(['role', 'alpha', 'tension', 'closed']);
+    expect(Object.keys(json.extensions)).toEqual(['editor.animation', 'editor.graphWindow']);
+    expect(Object.keys(json.splines[0].extensions['editor.knots'])).toEqual(['modes', 'handles', 'z', 'tcb']);
+    const again = sessionFromJSON(text, exampleSession());
+    expect(again).toEqual(opened);
+    expect(serialize(again)).toBe(text);
+  });
+
+  test('errors in an old document still name the meta key', () => {
+    const edit = (
+      f: (doc: { meta: Record<string, unknown>; splines: { meta: Record<string, unknown> }[] }) => void,
+    ) => {
+      const doc = JSON.parse(v1);
+      f(doc);
+      return () => sessionFromJSON(doc, exampleSession());
+    };
+    expect(
+      edit((d) => {
+        d.meta.anim = '[]';
+        delete d.meta['anim.1'];
+      }),
+    ).toThrow('meta.anim must be an object');
+    expect(
+      edit((d) => {
+        d.splines[0]!.meta.handles = '{';
+      }),
+    ).toThrow('splines[spline].meta.handles is not valid JSON text');
+    expect(
+      edit((d) => {
+        d.splines[0]!.meta.knotModes = 'aa';
+      }),
+    ).toThrow(/^splines\[spline\]\.meta\.knotModes must have one of "a01c" per knot \(320 knots\)$/);
+    // Without appVersion (the earliest documents) the meta form is read too.
+    expect(
+      edit((d) => {
+        delete d.meta.appVersion;
+      })(),
+    ).toEqual(opened);
+  });
+
+  test('a version-2 document names the extension in its errors', () => {
+    const json = JSON.parse(serialize(sessionFromJSON(v1, exampleSession())));
+    const bad = (f: (d: typeof json) => void) => {
+      const d = structuredClone(json);
+      f(d);
+      return () => sessionFromJSON(d, exampleSession());
+    };
+    expect(bad((d) => (d.extensions['editor.animation'] = []))).toThrow(
+      'extensions["editor.animation"] must be an object',
+    );
+    expect(bad((d) => (d.extensions['editor.animation'].scale[0][0] = 1e9))).toThrow(
+      'extensions["editor.animation"].scale[1] must have finite t and v, in increasing time',
+    );
+    expect(bad((d) => (d.splines[0].extensions['editor.knots'].modes = 'a'))).toThrow(
+      'splines[spline].extensions["editor.knots"].modes must have one of "a01c" per knot (320 knots)',
+    );
+    expect(bad((d) => (d.splines[0].extensions['editor.knots'].handles = { 1: [0] }))).toThrow(
+      'splines[spline].extensions["editor.knots"].handles["1"] must be 4 finite numbers',
+    );
+    // The meta strings of version 1 are not read in a version-2 document.
+    expect(bad((d) => (d.meta.anim = '[]'))()).toEqual(opened);
+    // A bad window is a view, not an error: it is dropped.
+    expect(bad((d) => (d.extensions['editor.graphWindow'].t1 = -5))().graph).toBeUndefined();
+  });
+});
+
 describe('import and export', () => {
   const current = exampleSession();
 
@@ -310,18 +394,21 @@ describe('import and export', () => {
 });
 
 describe('knot heights (the 3D sweep)', () => {
-  test('setKnotZ is one step, round-trips in meta.knotZ, and old documents load with z = 0', () => {
+  test('setKnotZ is one step, round-trips in the editor.knots extension (z), and old documents load with z = 0', () => {
     const s = exampleSession();
     expect(s.content.doc.spline.knots.every((k) => k.z === 0)).toBe(true);
     expect(setKnotZ(s.content, 1, 0)).toBeNull();
     const edit = setKnotZ(s.content, 1, 42.5)!;
     const s2: Session = { ...s, content: edit.content };
-    const doc = toJSONDocument(s2);
-    expect(JSON.parse(String(doc.splines.find((e) => e.name === 'spline')!.meta!.knotZ))[1]).toBe(42.5);
+    const knotsOf = (session: Session) =>
+      toJSONDocument(session).splines.find((e) => e.name === 'spline')!.extensions!['editor.knots'] as {
+        z?: number[];
+      };
+    expect(knotsOf(s2).z![1]).toBe(42.5);
     expect(roundTrip(s2).content.doc.spline.knots.map((k) => k.z)).toEqual(
       edit.content.doc.spline.knots.map((k) => k.z),
     );
-    expect(toJSONDocument(s).splines.find((e) => e.name === 'spline')!.meta!.knotZ).toBeUndefined();
+    expect(knotsOf(s).z).toBeUndefined();
     expect(roundTrip(s).content.doc.spline.knots.every((k) => k.z === 0)).toBe(true);
   });
 

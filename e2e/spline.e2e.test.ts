@@ -12,7 +12,7 @@ import {
   expectNoProblems,
   type Harness,
   knotClient,
-  metaOf,
+  knotStateOf,
   openEditor,
   POINTER,
   shot,
@@ -70,7 +70,7 @@ test('the pen tool: click adds knots, drag pulls out tangents, Shift snaps to 15
     expect(p[0]).toBeCloseTo(expected[i]!.x, POINTER);
     expect(p[1]).toBeCloseTo(expected[i]!.y, POINTER);
   });
-  expect(String(metaOf(doc, 'spline').knotModes)).toBe('aaac');
+  expect(knotStateOf(doc).modes).toBe('aaac');
   // The last knot's tangent: R = 3·(tip − P) along the drag, turned to the nearest 15° (atan2(−40, 90) ≈ −24° → −30°).
   const u = s.knots;
   const r = Array.from(s.inTangent(3), (t) => t * (u[3]! - u[2]!));

@@ -8,7 +8,7 @@ import {
   expectNoProblems,
   type Harness,
   knotClient,
-  metaOf,
+  knotStateOf,
   openEditor,
   shot,
   snapshot,
@@ -61,8 +61,7 @@ test('the 3D dock sweeps the spline and follows the knot heights', async () => {
   await page.press('#knot-z', 'Enter');
   await expect.poll(() => page.getAttribute('#dock-3d', 'data-heights')).toMatch(/^0,80(,0)+$/);
   expect(Number(await page.getAttribute('#editor', 'data-undo-depth'))).toBe(depth + 1);
-  const meta = metaOf(await snapshot(page), 'spline');
-  expect(JSON.parse(String(meta.knotZ))[1]).toBe(80);
+  expect(knotStateOf(await snapshot(page)).z![1]).toBe(80);
   await expect
     .poll(async () => Buffer.compare(before, await page.locator('.sweep3d-viewport').screenshot()) !== 0)
     .toBe(true);
@@ -74,7 +73,7 @@ test('the 3D dock sweeps the spline and follows the knot heights', async () => {
   await page.click('#undo');
   await expect.poll(() => page.inputValue('#knot-z')).toBe('0');
   await expect.poll(() => page.getAttribute('#dock-3d', 'data-heights')).toBe(heights0);
-  expect(metaOf(await snapshot(page), 'spline').knotZ).toBeUndefined();
+  expect(knotStateOf(await snapshot(page)).z).toBeUndefined();
 
   // Closing the dock gives the canvas its room back.
   await page.click('#view-3d');

@@ -12,7 +12,7 @@ import { built } from './model/build.ts';
 import { selectionToString, serialize, sessionFromJSON, toJSONDocument } from './model/document.ts';
 import { exampleSession } from './model/example.ts';
 import { currentCurve } from './model/io.ts';
-import { loadSaved, type SaveTarget, save, saveNow } from './model/storage.ts';
+import { keepUnopened, loadSaved, type SaveTarget, save, saveNow } from './model/storage.ts';
 import { type Change, Store } from './model/store.ts';
 import type { Session, Tool } from './model/types.ts';
 import { SweepDock } from './panels/dock3d.ts';
@@ -45,6 +45,7 @@ async function start(): Promise<void> {
       initial = sessionFromJSON(text, initial);
       restoreNote = 'Restored your last session.';
     } catch (e) {
+      await keepUnopened(text); // before any autosave replaces the only copy
       restoreNote = `The saved document could not be opened (${e instanceof Error ? e.message : String(e)}); showing the example.`;
     }
   }

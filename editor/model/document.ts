@@ -3,18 +3,21 @@
  *
  * The document has up to two entries: `spline` (Spline mode: the spline exactly as drawn, with the rule in
  * `interpolation`) and `segment` (Segment mode: P0, P1 and the unweighted R0, R1 as a one-segment spline on knots
- * [0, 1]). Editor state lives in `meta` (flat JSON primitives):
+ * [0, 1]). Editor state (app version 2) lives in `meta` (flat JSON primitives) and in `extensions` (JSON values):
  * - document `meta`: `app: 'hermite-editor'`, `appVersion`, `title`, `mode`, `selection` (`'knot:3'`, `'out:3'`,
- *   `'p0'`, … or `''`), `overlays` (comma-separated names), and the views `splineViewX/Y/Scale`,
- *   `segmentViewX/Y/Scale` (world centre and CSS pixels per unit), `soloKnot` (`'x,y'` or `'x,y,z'`, a first knot alone), and
- *   Graph mode's `anim` and `graphWindow` (see `animation-meta.ts`), `dock3d` (`true` while the 3D dock is open); a key selection is `'keys:progress:0,2'`;
- * - `spline` entry `meta`: `role`, `alpha`, `tension` (cardinal), `closed`, `knotModes` (one character per knot:
- *   `a` auto, `0` G0, `1` G1, `c` C1), `handles` (JSON text `{ "i": [inRx, inRy, outRx, outRy] }` for manual knots, so
- *   their segment-local tangents round-trip bit for bit), `knotZ` (JSON text `[z0, z1, …]`, the knot heights of the 3D
- *   sweep, only when one is not 0; absent means all 0) and `tcb` (JSON text `{ "i": [t, c, b] }`, only when the rule
- *   is not Kochanek–Bartels, whose TCB values are in `interpolation`);
+ *   `'p0'`, … or `''`; a key selection is `'keys:progress:0,2'`), `overlays` (comma-separated names), the views
+ *   `splineViewX/Y/Scale`, `segmentViewX/Y/Scale`, `graphViewX/Y/Scale` (world centre and CSS pixels per unit),
+ *   `soloKnot` (`'x,y'` or `'x,y,z'`, a first knot alone) and `dock3d` (`true` while the 3D dock is open);
+ * - document `extensions`: `editor.animation` (Graph mode's channels) and `editor.graphWindow` (its window), see
+ *   `animation-meta.ts`;
+ * - `spline` entry `meta`: `role`, `alpha`, `tension` (cardinal), `closed`; its `extensions`: `editor.knots`,
+ *   `{ "modes": "a01c…", "handles": { "i": [inRx, inRy, outRx, outRy] }, "z": [z0, z1, …], "tcb": { "i": [t, c, b] } }`:
+ *   one mode character per knot (`a` auto, `0` G0, `1` G1, `c` C1), the segment-local handles of the manual knots (so
+ *   their tangents round-trip bit for bit), the knot heights of the 3D sweep (only when one is not 0) and the TCB
+ *   values (only when the rule is not Kochanek–Bartels, whose TCB values are in `interpolation`);
  * - `segment` entry `meta`: `role`, `weight`, `handleScale`, `basis`.
- * Strings longer than `JSON_LIMITS.maxMetaStringLength` continue in keys `name.1`, `name.2`, …
+ * Documents of app version 1 kept the extensions' state as text in chunked `meta` strings; they open as before
+ * (`legacy-meta.ts`).
  * A document without `app` meta (any library document) is opened by reading its first 2D spline: knots whose
  * tangents are what the rule gives become auto, the others keep their tangents exactly.
  * @module
@@ -23,20 +26,30 @@ import {
   createDocument,
   documentToJSON,
   type HermiteDocument,
+  type HermiteDocumentEntry,
   type HermiteDocumentEntryInit,
   type HermiteDocumentJSON,
   type HermiteSpline,
-  JSON_LIMITS,
+  type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
+  type JSONValue,
   parseDocument,
   type SplineInterpolation,
   TANGENT_METHODS,
   type TangentMethod,
 } from 'hermite';
-import { animationToText, graphWindowToText, readAnimation, readGraphWindow } from './animation-meta.ts';
+import {
+  animationToJSON,
+  graphWindowToJSON,
+  readAnimation,
+  readAnimationJSON,
+  readGraphWindow,
+  readGraphWindowJSON,
+} from './animation-meta.ts';
 import { built, builtSegment, ruleOptions, spacing } from './build.ts';
 import { newKnot } from './commands.ts';
+import { getLong, type KnotParts, legacyKnotParts } from './legacy-meta.ts';
 import { keySelection } from './track.ts';
 import {
   type Animation,
@@ -56,28 +69,16 @@ import {
 } from './types.ts';
 
 export const APP = 'hermite-editor';
-export const APP_VERSION = 1;
+/** 2: structured state in `extensions`; 1: in chunked `meta` strings (`legacy-meta.ts`). */
+export const APP_VERSION = 2;
+
+/** The extensions of the editor's document (module header). */
+const ANIMATION = 'editor.animation';
+const GRAPH_WINDOW = 'editor.graphWindow';
+const KNOTS = 'editor.knots';
 
 const MODE_CHARS: Readonly<Record<KnotMode, string>> = { auto: 'a', G0: '0', G1: '1', C1: 'c' };
 const CHAR_MODES: Readonly<Record<string, KnotMode>> = { a: 'auto', '0': 'G0', '1': 'G1', c: 'C1' };
-
-function putLong(meta: Record<string, JSONPrimitive>, key: string, text: string): void {
-  const size = JSON_LIMITS.maxMetaStringLength;
-  meta[key] = text.slice(0, size);
-  for (let i = 1; i * size < text.length; i++) meta[`${key}.${i}`] = text.slice(i * size, (i + 1) * size);
-}
-
-function getLong(meta: JSONMeta, key: string): string | undefined {
-  const first = meta[key];
-  if (first === undefined) return undefined;
-  if (typeof first !== 'string') throw new TypeError(`meta.${key} must be a string`);
-  let text = first;
-  for (let i = 1; ; i++) {
-    const more = meta[`${key}.${i}`];
-    if (typeof more !== 'string') return text;
-    text += more;
-  }
-}
 
 export function selectionToString(s: Selection): string {
   if (!s) return '';
@@ -126,23 +127,23 @@ function interpolationOf(model: SplineModel, alphaUsed: number): SplineInterpola
 function splineEntry(model: SplineModel): HermiteDocumentEntryInit | null {
   const b = built(model);
   if (!b.spline) return null;
-  const meta: Record<string, JSONPrimitive> = {
-    role: 'spline',
-    alpha: model.alpha,
-    tension: model.tension,
-    closed: model.closed,
-  };
-  putLong(meta, 'knotModes', model.knots.map((k) => MODE_CHARS[k.mode]).join(''));
-  const handles: Record<number, number[]> = {};
-  const tcb: Record<number, number[]> = {};
+  const meta = { role: 'spline', alpha: model.alpha, tension: model.tension, closed: model.closed };
+  const handles: Record<string, number[]> = {};
+  const tcb: Record<string, number[]> = {};
   model.knots.forEach((k, i) => {
     if (k.mode !== 'auto') handles[i] = [k.inR[0], k.inR[1], k.outR[0], k.outR[1]];
     if (k.tension !== 0 || k.continuity !== 0 || k.bias !== 0) tcb[i] = [k.tension, k.continuity, k.bias];
   });
-  putLong(meta, 'handles', JSON.stringify(handles));
-  if (model.knots.some((k) => k.z !== 0)) putLong(meta, 'knotZ', JSON.stringify(model.knots.map((k) => k.z)));
-  if (model.rule !== 'kochanek-bartels' && Object.keys(tcb).length) putLong(meta, 'tcb', JSON.stringify(tcb));
-  return { name: 'spline', spline: b.spline, interpolation: interpolationOf(model, b.alpha), meta };
+  const knots: Record<string, JSONValue> = { modes: model.knots.map((k) => MODE_CHARS[k.mode]).join(''), handles };
+  if (model.knots.some((k) => k.z !== 0)) knots.z = model.knots.map((k) => k.z);
+  if (model.rule !== 'kochanek-bartels' && Object.keys(tcb).length) knots.tcb = tcb;
+  return {
+    name: 'spline',
+    spline: b.spline,
+    interpolation: interpolationOf(model, b.alpha),
+    meta,
+    extensions: { [KNOTS]: knots },
+  };
 }
 
 function segmentEntry(s: SegmentModel): HermiteDocumentEntryInit {
@@ -168,15 +169,17 @@ export function toDocument(session: Session): HermiteDocument {
   viewMeta(meta, 'spline', session.views.spline);
   viewMeta(meta, 'segment', session.views.segment);
   viewMeta(meta, 'graph', session.views.graph ?? null);
-  putLong(meta, 'anim', animationToText(doc.animation));
-  if (session.graph) meta.graphWindow = graphWindowToText(session.graph);
   if (session.dock3d) meta.dock3d = true;
   const first = doc.spline.knots[0];
   if (doc.spline.knots.length === 1 && first) {
     meta.soloKnot = first.z === 0 ? `${first.x},${first.y}` : `${first.x},${first.y},${first.z}`;
   }
+  const extensions: JSONExtensions = {
+    [ANIMATION]: animationToJSON(doc.animation),
+    ...(session.graph ? { [GRAPH_WINDOW]: graphWindowToJSON(session.graph) } : {}),
+  };
   const entries = [splineEntry(doc.spline), segmentEntry(doc.segment)].filter((e) => e !== null);
-  return createDocument(entries, { meta });
+  return createDocument(entries, { meta, extensions });
 }
 
 /** The session as JSON data, ready for `JSON.stringify` (what `window.__hermite.snapshot()` returns). */
@@ -201,15 +204,10 @@ function numbers(value: unknown, count: number, what: string): number[] {
   return value as number[];
 }
 
-function sparse(text: string | undefined, what: string, width: number, count: number): Map<number, number[]> {
+/** `{ "i": [width numbers] }` for knots i of `count` (absent: none). */
+function sparse(obj: unknown, what: string, width: number, count: number): Map<number, number[]> {
   const out = new Map<number, number[]>();
-  if (text === undefined) return out;
-  let obj: unknown;
-  try {
-    obj = JSON.parse(text);
-  } catch {
-    throw new SyntaxError(`${what} is not valid JSON text`);
-  }
+  if (obj === undefined) return out;
   if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) throw new TypeError(`${what} must be an object`);
   for (const [key, value] of Object.entries(obj)) {
     const i = Number(key);
@@ -218,18 +216,6 @@ function sparse(text: string | undefined, what: string, width: number, count: nu
     out.set(i, numbers(value, width, `${what}["${key}"]`));
   }
   return out;
-}
-
-/** The knot heights `knotZ` (JSON text, an array of one number per knot); absent (older documents): all 0. */
-function heights(text: string | undefined, count: number): readonly number[] {
-  if (text === undefined) return [];
-  let value: unknown;
-  try {
-    value = JSON.parse(text);
-  } catch {
-    throw new SyntaxError('splines[spline].meta.knotZ is not valid JSON text');
-  }
-  return numbers(value, count, 'splines[spline].meta.knotZ');
 }
 
 const sameWithin = (a: ArrayLike<number>, b: ArrayLike<number>, rel: number) => {
@@ -287,15 +273,31 @@ export function modelFromSpline(spline: HermiteSpline, rec: SplineInterpolation 
   return { ...auto, knots: out };
 }
 
-function editorSpline(spline: HermiteSpline, rec: SplineInterpolation | undefined, meta: JSONMeta): SplineModel {
+/** The knot state of a version-2 `spline` entry, from its `editor.knots` extension. */
+function knotParts(entry: HermiteDocumentEntry): KnotParts {
+  const where = `splines[spline].extensions["${KNOTS}"]`;
+  const value = entry.extensions?.[KNOTS] ?? {};
+  if (value === null || typeof value !== 'object' || Array.isArray(value))
+    throw new TypeError(`${where} must be an object`);
+  const o = value as Readonly<Record<string, JSONValue>>;
+  const at = { modes: `${where}.modes`, handles: `${where}.handles`, tcb: `${where}.tcb`, z: `${where}.z` };
+  return { modes: o.modes, handles: o.handles, tcb: o.tcb, z: o.z, at };
+}
+
+function editorSpline(
+  spline: HermiteSpline,
+  rec: SplineInterpolation | undefined,
+  meta: JSONMeta,
+  parts: KnotParts,
+): SplineModel {
   const n = spline.pointCount;
-  const modes = getLong(meta, 'knotModes') ?? '';
-  if (modes.length !== n || [...modes].some((c) => !(c in CHAR_MODES))) {
-    throw new RangeError(`splines[spline].meta.knotModes must have one of "a01c" per knot (${n} knots)`);
+  const modes = parts.modes ?? '';
+  if (typeof modes !== 'string' || modes.length !== n || [...modes].some((c) => !(c in CHAR_MODES))) {
+    throw new RangeError(`${parts.at.modes} must have one of "a01c" per knot (${n} knots)`);
   }
-  const handles = sparse(getLong(meta, 'handles'), 'splines[spline].meta.handles', 4, n);
-  const tcb = sparse(getLong(meta, 'tcb'), 'splines[spline].meta.tcb', 3, n);
-  const zs = heights(getLong(meta, 'knotZ'), n);
+  const handles = sparse(parts.handles, parts.at.handles, 4, n);
+  const tcb = sparse(parts.tcb, parts.at.tcb, 3, n);
+  const zs = parts.z === undefined ? [] : numbers(parts.z, n, parts.at.z);
   const rule = rec?.method ?? 'catmull-rom';
   const alpha = typeof meta.alpha === 'number' && meta.alpha >= 0 && meta.alpha <= 1 ? meta.alpha : (rec?.alpha ?? 0);
   const tension = typeof meta.tension === 'number' ? meta.tension : 0;
@@ -305,7 +307,7 @@ function editorSpline(spline: HermiteSpline, rec: SplineInterpolation | undefine
     const p = spline.knotPoint(i);
     const mode = CHAR_MODES[modes[i]!]!;
     const h = handles.get(i);
-    if (mode !== 'auto' && !h) throw new RangeError(`splines[spline].meta.handles lacks manual knot ${i}`);
+    if (mode !== 'auto' && !h) throw new RangeError(`${parts.at.handles} lacks manual knot ${i}`);
     const kb = rule === 'kochanek-bartels';
     const t = tcb.get(i);
     knots.push({
@@ -374,12 +376,15 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
       views: { ...current.views, spline: null },
     };
   }
+  const legacy = !(typeof meta.appVersion === 'number' && meta.appVersion >= 2);
   const splineEntryFound = entries.find((e) => e.meta?.role === 'spline' || e.name === 'spline');
   const segEntry = entries.find((e) => e.meta?.role === 'segment' || e.name === 'segment');
   let spline: SplineModel;
   if (splineEntryFound) {
     if (splineEntryFound.spline.dimension !== 2) throw new RangeError('The spline entry must be 2D.');
-    spline = editorSpline(splineEntryFound.spline, splineEntryFound.interpolation, splineEntryFound.meta ?? {});
+    const { spline: s, interpolation, meta: entryMeta = {} } = splineEntryFound;
+    const parts = legacy ? legacyKnotParts(entryMeta) : knotParts(splineEntryFound);
+    spline = editorSpline(s, interpolation, entryMeta, parts);
   } else {
     const solo = typeof meta.soloKnot === 'string' ? meta.soloKnot.split(',').map(Number) : [];
     const ok = (solo.length === 2 || solo.length === 3) && solo.every(Number.isFinite);
@@ -392,8 +397,14 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
   const mode = meta.mode === 'segment' ? 'segment' : meta.mode === 'graph' ? 'graph' : 'spline';
   const graphView = readView(meta, 'graph');
   const title = typeof meta.title === 'string' ? meta.title : current.content.doc.title;
-  const graphWindow = readGraphWindow(meta.graphWindow);
-  const animation = readAnimation(getLong(meta, 'anim'), getLong(meta, 'track'), current.content.doc.animation);
+  const fallback = current.content.doc.animation;
+  const stored = doc.extensions?.[ANIMATION];
+  const graphWindow = legacy ? readGraphWindow(meta.graphWindow) : readGraphWindowJSON(doc.extensions?.[GRAPH_WINDOW]);
+  const animation = legacy
+    ? readAnimation(getLong(meta, 'anim'), getLong(meta, 'track'), fallback)
+    : stored === undefined
+      ? fallback
+      : readAnimationJSON(stored, `extensions["${ANIMATION}"]`, fallback);
   return {
     content: {
       doc: { title, spline, segment, animation },

@@ -2,13 +2,17 @@
  * Autosave: the document text in IndexedDB, with localStorage as the fallback when IndexedDB is missing or fails.
  * Each record carries the time it was written; loading takes the newest of the two stores, so the synchronous
  * localStorage copy written when the page is hidden wins over an IndexedDB write that had no time to finish.
+ * A saved document that cannot be opened is kept aside (`keepUnopened`) before anything overwrites it, so no
+ * document is lost to a reader that refuses it.
  * @module
  */
 
 const DB_NAME = 'hermite-editor';
 const STORE = 'documents';
 const KEY = 'autosave';
-const LOCAL_KEY = 'hermite-editor:autosave';
+const LOCAL_KEY = `${DB_NAME}:${KEY}`;
+/** Where a saved document that could not be opened is kept (the same store and prefix). */
+const UNOPENED = 'unopened';
 
 interface SavedRecord {
   readonly savedAt: number;
@@ -53,16 +57,16 @@ function openDB(): Promise<IDBDatabase> {
   return dbPromise;
 }
 
-async function readIDB(): Promise<SavedRecord | null> {
+async function readIDB(key = KEY): Promise<SavedRecord | null> {
   const db = await openDB();
-  const value = await request(db.transaction(STORE, 'readonly').objectStore(STORE).get(KEY));
+  const value = await request(db.transaction(STORE, 'readonly').objectStore(STORE).get(key));
   return isRecord(value) ? value : null;
 }
 
-async function writeIDB(record: SavedRecord): Promise<void> {
+async function writeIDB(record: SavedRecord, key = KEY): Promise<void> {
   const db = await openDB();
   const tx = db.transaction(STORE, 'readwrite');
-  tx.objectStore(STORE).put(record, KEY);
+  tx.objectStore(STORE).put(record, key);
   await new Promise<void>((resolve, reject) => {
     tx.oncomplete = () => resolve();
     tx.onerror = () => reject(tx.error ?? new Error('IndexedDB write failed'));
@@ -70,9 +74,9 @@ async function writeIDB(record: SavedRecord): Promise<void> {
   });
 }
 
-function readLocal(): SavedRecord | null {
+function readLocal(key = LOCAL_KEY): SavedRecord | null {
   try {
-    const text = localStorage.getItem(LOCAL_KEY);
+    const text = localStorage.getItem(key);
     if (text === null) return null;
     const v: unknown = JSON.parse(text);
     return isRecord(v) ? v : null;
@@ -81,9 +85,9 @@ function readLocal(): SavedRecord | null {
   }
 }
 
-function writeLocal(record: SavedRecord): boolean {
+function writeLocal(record: SavedRecord, key = LOCAL_KEY): boolean {
   try {
-    localStorage.setItem(LOCAL_KEY, JSON.stringify(record));
+    localStorage.setItem(key, JSON.stringify(record));
     return true;
   } catch {
     return false;
@@ -93,33 +97,56 @@ function writeLocal(record: SavedRecord): boolean {
 /** Where the last save went. */
 export type SaveTarget = 'indexeddb' | 'localstorage' | 'none';
 
-/** The newest saved document text, or null when nothing was saved. */
-export async function loadSaved(): Promise<string | null> {
+/** The newest text of the two stores under `key`, or null. */
+async function load(key: string): Promise<string | null> {
   let idb: SavedRecord | null = null;
   try {
-    idb = await readIDB();
+    idb = await readIDB(key);
   } catch {
     idb = null;
   }
-  const local = readLocal();
+  const local = readLocal(`${DB_NAME}:${key}`);
   const best = !idb ? local : !local ? idb : local.savedAt > idb.savedAt ? local : idb;
   return best?.text ?? null;
 }
 
-/** Saves to IndexedDB, or to localStorage when IndexedDB fails. */
-export async function save(text: string): Promise<SaveTarget> {
+/** Writes `text` under `key` to IndexedDB, or to localStorage when IndexedDB fails. */
+async function store(text: string, key: string): Promise<SaveTarget> {
   const record = { savedAt: Date.now(), text };
   try {
-    await writeIDB(record);
+    await writeIDB(record, key);
     return 'indexeddb';
   } catch {
-    return writeLocal(record) ? 'localstorage' : 'none';
+    return writeLocal(record, `${DB_NAME}:${key}`) ? 'localstorage' : 'none';
   }
+}
+
+/** The newest saved document text, or null when nothing was saved. */
+export function loadSaved(): Promise<string | null> {
+  return load(KEY);
+}
+
+/** Saves to IndexedDB, or to localStorage when IndexedDB fails. */
+export function save(text: string): Promise<SaveTarget> {
+  return store(text, KEY);
 }
 
 /** A synchronous save for `pagehide`, when an asynchronous write may not finish. */
 export function saveNow(text: string): boolean {
   return writeLocal({ savedAt: Date.now(), text });
+}
+
+/**
+ * Keeps the text of a saved document that could not be opened under a key of its own, so the next autosave, which
+ * replaces the saved document, does not lose it; {@link loadUnopened} reads it back.
+ */
+export function keepUnopened(text: string): Promise<SaveTarget> {
+  return store(text, UNOPENED);
+}
+
+/** The newest text kept by {@link keepUnopened}, or null. */
+export function loadUnopened(): Promise<string | null> {
+  return load(UNOPENED);
 }
 
 /** Forgets both copies (the New command does not call this; it is for tests and "Reset"). */
