@@ -1,11 +1,12 @@
 /**
  * Saving, opening and exporting in Chromium: autosave to IndexedDB (and the localStorage fallback) restores the
  * document, view and selection on reload; imports by file picker, drag and drop and paste; a bad import shows the
- * library's error and changes nothing; SVG export equals toSVGPath; JSON, PNG and TypeScript exports.
+ * library's error and changes nothing; SVG export equals toSVGPath; JSON, PNG and TypeScript exports. An autosave
+ * of the previous document form opens, and one that cannot be opened is kept aside, not overwritten.
  */
 import { readFile } from 'node:fs/promises';
 import { fromSVGPath, HermiteSpline, parseDocument } from 'hermite';
-import type { Page } from 'playwright-core';
+import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import { sessionFromJSON, toJSONDocument } from '../editor/model/document.ts';
 import { exampleSession } from '../editor/model/example.ts';
@@ -52,6 +53,20 @@ async function download(page: Page, menuItem: string): Promise<{ name: string; d
   const d = await waiting;
   const path = await d.path();
   return { name: d.suggestedFilename(), data: await readFile(path) };
+}
+
+/** A fresh browser context whose autosave (localStorage) holds `text` when the editor first starts, and its page. */
+async function withSaved(text: string): Promise<{ context: BrowserContext; page: Page }> {
+  const context = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await context.addInitScript((saved) => {
+    if (sessionStorage.getItem('seeded')) return; // the script runs again on reload
+    sessionStorage.setItem('seeded', '1');
+    localStorage.setItem('hermite-editor:autosave', JSON.stringify({ savedAt: Date.now(), text: saved }));
+  }, text);
+  const page = await context.newPage();
+  await page.goto(h.app.url);
+  await waitReady(page);
+  return { context, page };
 }
 
 /** The text of the editor's IndexedDB record `key` (`autosave`, `unopened`), or null. */
@@ -143,16 +158,8 @@ test('an autosave of the previous format (app version 1, chunked meta strings) i
   const fixture = (name: string) => readFile(new URL(`../test/fixtures/editor/${name}`, import.meta.url), 'utf8');
   const v1 = await fixture('editor-v1.hermite.json');
   const expected = toJSONDocument(sessionFromJSON(v1, exampleSession()));
-  const context = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
-  // The editor of version 1 left this in localStorage (once: the script runs again on reload).
-  await context.addInitScript((text) => {
-    if (sessionStorage.getItem('seeded')) return;
-    sessionStorage.setItem('seeded', '1');
-    localStorage.setItem('hermite-editor:autosave', JSON.stringify({ savedAt: Date.now(), text }));
-  }, v1);
-  const page = await context.newPage();
-  await page.goto(h.app.url);
-  await waitReady(page);
+  // The editor of version 1 left this in its autosave.
+  const { context, page } = await withSaved(v1);
   await expect.poll(() => page.textContent('#status')).toBe('Restored your last session.');
   expect(await snapshot(page)).toEqual(expected);
   expect(await page.getAttribute('#editor', 'data-mode')).toBe('graph');
@@ -175,15 +182,7 @@ test('an autosave of the previous format (app version 1, chunked meta strings) i
 
 test('a saved document that cannot be opened is kept aside before the next autosave replaces it', async () => {
   const bad = '{"format":"hermite","version":9,"splines":[]}';
-  const context = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
-  await context.addInitScript((text) => {
-    if (sessionStorage.getItem('seeded')) return;
-    sessionStorage.setItem('seeded', '1');
-    localStorage.setItem('hermite-editor:autosave', JSON.stringify({ savedAt: Date.now(), text }));
-  }, bad);
-  const page = await context.newPage();
-  await page.goto(h.app.url);
-  await waitReady(page);
+  const { context, page } = await withSaved(bad);
   await expect.poll(() => page.textContent('#status')).toContain('The saved document could not be opened');
   await edit(page);
   await waitSaved(page);

@@ -10,11 +10,8 @@
  *   `soloKnot` (`'x,y'` or `'x,y,z'`, a first knot alone) and `dock3d` (`true` while the 3D dock is open);
  * - document `extensions`: `editor.animation` (Graph mode's channels) and `editor.graphWindow` (its window), see
  *   `animation-meta.ts`;
- * - `spline` entry `meta`: `role`, `alpha`, `tension` (cardinal), `closed`; its `extensions`: `editor.knots`,
- *   `{ "modes": "a01c…", "handles": { "i": [inRx, inRy, outRx, outRy] }, "z": [z0, z1, …], "tcb": { "i": [t, c, b] } }`:
- *   one mode character per knot (`a` auto, `0` G0, `1` G1, `c` C1), the segment-local handles of the manual knots (so
- *   their tangents round-trip bit for bit), the knot heights of the 3D sweep (only when one is not 0) and the TCB
- *   values (only when the rule is not Kochanek–Bartels, whose TCB values are in `interpolation`);
+ * - `spline` entry `meta`: `role`, `alpha`, `tension` (cardinal), `closed`; its `extensions`: `editor.knots`, the
+ *   knot modes, the manual knots' handles, the knot heights and TCB values (see `knot-state.ts`);
  * - `segment` entry `meta`: `role`, `weight`, `handleScale`, `basis`.
  * Documents of app version 1 kept the extensions' state as text in chunked `meta` strings; they open as before
  * (`legacy-meta.ts`).
@@ -26,14 +23,12 @@ import {
   createDocument,
   documentToJSON,
   type HermiteDocument,
-  type HermiteDocumentEntry,
   type HermiteDocumentEntryInit,
   type HermiteDocumentJSON,
   type HermiteSpline,
   type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
-  type JSONValue,
   parseDocument,
   type SplineInterpolation,
   TANGENT_METHODS,
@@ -49,6 +44,7 @@ import {
 } from './animation-meta.ts';
 import { built, builtSegment, ruleOptions, spacing } from './build.ts';
 import { newKnot } from './commands.ts';
+import { KNOTS, knotParts, knotsToJSON, readKnotState } from './knot-state.ts';
 import { getLong, type KnotParts, legacyKnotParts } from './legacy-meta.ts';
 import { keySelection } from './track.ts';
 import {
@@ -75,10 +71,6 @@ export const APP_VERSION = 2;
 /** The extensions of the editor's document (module header). */
 const ANIMATION = 'editor.animation';
 const GRAPH_WINDOW = 'editor.graphWindow';
-const KNOTS = 'editor.knots';
-
-const MODE_CHARS: Readonly<Record<KnotMode, string>> = { auto: 'a', G0: '0', G1: '1', C1: 'c' };
-const CHAR_MODES: Readonly<Record<string, KnotMode>> = { a: 'auto', '0': 'G0', '1': 'G1', c: 'C1' };
 
 export function selectionToString(s: Selection): string {
   if (!s) return '';
@@ -128,21 +120,12 @@ function splineEntry(model: SplineModel): HermiteDocumentEntryInit | null {
   const b = built(model);
   if (!b.spline) return null;
   const meta = { role: 'spline', alpha: model.alpha, tension: model.tension, closed: model.closed };
-  const handles: Record<string, number[]> = {};
-  const tcb: Record<string, number[]> = {};
-  model.knots.forEach((k, i) => {
-    if (k.mode !== 'auto') handles[i] = [k.inR[0], k.inR[1], k.outR[0], k.outR[1]];
-    if (k.tension !== 0 || k.continuity !== 0 || k.bias !== 0) tcb[i] = [k.tension, k.continuity, k.bias];
-  });
-  const knots: Record<string, JSONValue> = { modes: model.knots.map((k) => MODE_CHARS[k.mode]).join(''), handles };
-  if (model.knots.some((k) => k.z !== 0)) knots.z = model.knots.map((k) => k.z);
-  if (model.rule !== 'kochanek-bartels' && Object.keys(tcb).length) knots.tcb = tcb;
   return {
     name: 'spline',
     spline: b.spline,
     interpolation: interpolationOf(model, b.alpha),
     meta,
-    extensions: { [KNOTS]: knots },
+    extensions: { [KNOTS]: knotsToJSON(model) },
   };
 }
 
@@ -192,31 +175,6 @@ export function serialize(session: Session): string {
 }
 
 // ---- Reading ----------------------------------------------------------------------------------------------------
-
-function numbers(value: unknown, count: number, what: string): number[] {
-  if (
-    !Array.isArray(value) ||
-    value.length !== count ||
-    !value.every((x) => typeof x === 'number' && Number.isFinite(x))
-  ) {
-    throw new RangeError(`${what} must be ${count} finite numbers`);
-  }
-  return value as number[];
-}
-
-/** `{ "i": [width numbers] }` for knots i of `count` (absent: none). */
-function sparse(obj: unknown, what: string, width: number, count: number): Map<number, number[]> {
-  const out = new Map<number, number[]>();
-  if (obj === undefined) return out;
-  if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) throw new TypeError(`${what} must be an object`);
-  for (const [key, value] of Object.entries(obj)) {
-    const i = Number(key);
-    if (!Number.isInteger(i) || i < 0 || i >= count)
-      throw new RangeError(`${what} names knot ${key}, not in the spline`);
-    out.set(i, numbers(value, width, `${what}["${key}"]`));
-  }
-  return out;
-}
 
 const sameWithin = (a: ArrayLike<number>, b: ArrayLike<number>, rel: number) => {
   for (let k = 0; k < a.length; k++) {
@@ -273,17 +231,6 @@ export function modelFromSpline(spline: HermiteSpline, rec: SplineInterpolation 
   return { ...auto, knots: out };
 }
 
-/** The knot state of a version-2 `spline` entry, from its `editor.knots` extension. */
-function knotParts(entry: HermiteDocumentEntry): KnotParts {
-  const where = `splines[spline].extensions["${KNOTS}"]`;
-  const value = entry.extensions?.[KNOTS] ?? {};
-  if (value === null || typeof value !== 'object' || Array.isArray(value))
-    throw new TypeError(`${where} must be an object`);
-  const o = value as Readonly<Record<string, JSONValue>>;
-  const at = { modes: `${where}.modes`, handles: `${where}.handles`, tcb: `${where}.tcb`, z: `${where}.z` };
-  return { modes: o.modes, handles: o.handles, tcb: o.tcb, z: o.z, at };
-}
-
 function editorSpline(
   spline: HermiteSpline,
   rec: SplineInterpolation | undefined,
@@ -291,13 +238,7 @@ function editorSpline(
   parts: KnotParts,
 ): SplineModel {
   const n = spline.pointCount;
-  const modes = parts.modes ?? '';
-  if (typeof modes !== 'string' || modes.length !== n || [...modes].some((c) => !(c in CHAR_MODES))) {
-    throw new RangeError(`${parts.at.modes} must have one of "a01c" per knot (${n} knots)`);
-  }
-  const handles = sparse(parts.handles, parts.at.handles, 4, n);
-  const tcb = sparse(parts.tcb, parts.at.tcb, 3, n);
-  const zs = parts.z === undefined ? [] : numbers(parts.z, n, parts.at.z);
+  const { modes, handles, tcb, z } = readKnotState(parts, n);
   const rule = rec?.method ?? 'catmull-rom';
   const alpha = typeof meta.alpha === 'number' && meta.alpha >= 0 && meta.alpha <= 1 ? meta.alpha : (rec?.alpha ?? 0);
   const tension = typeof meta.tension === 'number' ? meta.tension : 0;
@@ -305,7 +246,7 @@ function editorSpline(
   const knots: Knot[] = [];
   for (let i = 0; i < n; i++) {
     const p = spline.knotPoint(i);
-    const mode = CHAR_MODES[modes[i]!]!;
+    const mode = modes[i]!;
     const h = handles.get(i);
     if (mode !== 'auto' && !h) throw new RangeError(`${parts.at.handles} lacks manual knot ${i}`);
     const kb = rule === 'kochanek-bartels';
@@ -319,7 +260,7 @@ function editorSpline(
       tension: kb ? perPoint(rec?.tension, i) : (t?.[0] ?? 0),
       continuity: kb ? perPoint(rec?.continuity, i) : (t?.[1] ?? 0),
       bias: kb ? perPoint(rec?.bias, i) : (t?.[2] ?? 0),
-      z: zs[i] ?? 0,
+      z: z[i] ?? 0,
     });
   }
   return { knots, closed, rule, alpha, tension };

@@ -4,6 +4,7 @@ import { exportGLTF, type GLTFDocument } from '../../src/animation/gltf-export.t
 import { importGLTF } from '../../src/animation/gltf-import.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { HermiteJSONRangeError, HermiteJSONSyntaxError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
+import { expectJSONError } from '../io/expect-json-error.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import { gltfCubicSpline, randomTimes } from './helpers.ts';
@@ -398,32 +399,21 @@ describe('glTF errors', () => {
   });
 
   test('errors in the JSON are the strict reader’s: the class says which kind and `path` names the value', () => {
-    const bad = (edit: (doc: Json) => void) => {
-      try {
-        importGLTF(withJSON(edit));
-      } catch (e) {
-        return e;
-      }
-      throw new Error('expected an error');
-    };
-    const sampler = bad((d) => {
+    const bad = (edit: (doc: Json) => void) => () => importGLTF(withJSON(edit));
+    const sampler = (d: Json) => {
       d.animations[0].channels[0].sampler = 99;
-    });
-    expect(sampler).toBeInstanceOf(HermiteJSONRangeError);
-    expect((sampler as HermiteJSONRangeError).path).toBe('animations[0].channels[0].sampler');
-    const target = bad((d) => {
+    };
+    expectJSONError(bad(sampler), HermiteJSONRangeError, 'animations[0].channels[0].sampler');
+    const target = (d: Json) => {
       d.animations[0].channels[0].target = 'node';
-    });
-    expect(target).toBeInstanceOf(HermiteJSONTypeError);
-    expect((target as HermiteJSONTypeError).path).toBe('animations[0].channels[0].target');
-    expect((target as Error).message).toBe('animations[0].channels[0].target must be an object, got "node"');
-    let syntax: unknown;
-    try {
-      importGLTF('{"asset": {}, ]');
-    } catch (e) {
-      syntax = e;
-    }
-    expect(syntax).toBeInstanceOf(HermiteJSONSyntaxError);
+    };
+    expectJSONError(
+      bad(target),
+      HermiteJSONTypeError,
+      'animations[0].channels[0].target',
+      /^animations\[0\]\.channels\[0\]\.target must be an object, got "node"$/,
+    );
+    const syntax = expectJSONError(() => importGLTF('{"asset": {}, ]'), HermiteJSONSyntaxError, '');
     expect((syntax as HermiteJSONSyntaxError).position).toBe(14);
   });
 

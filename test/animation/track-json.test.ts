@@ -4,6 +4,7 @@ import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { MAX_TRACK_KEYS } from '../../src/animation/track-json.ts';
 import { TANGENT_MODES, type TangentMode, WRAP_MODES } from '../../src/animation/track-options.ts';
 import { HermiteJSONRangeError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
+import { expectJSONError } from '../io/expect-json-error.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import { randomTimes } from './helpers.ts';
 
@@ -130,26 +131,20 @@ describe('KeyframeTrack JSON', () => {
   });
 
   test('envelope errors are the strict JSON reader’s, with the path from the form’s name', () => {
-    const expectPath = (
-      f: () => unknown,
-      type: typeof HermiteJSONRangeError | typeof HermiteJSONTypeError,
-      path: string,
-    ) => {
-      let error: unknown;
-      try {
-        f();
-      } catch (e) {
-        error = e;
-      }
-      expect(error).toBeInstanceOf(type);
-      expect((error as HermiteJSONRangeError).path).toBe(path);
-    };
-    expectPath(() => KeyframeTrack.fromJSON({ ...base(), version: 2 }), HermiteJSONRangeError, 'track.version');
-    expectPath(() => KeyframeTrack.fromJSON(JSON.parse('{"__proto__": 1}')), HermiteJSONRangeError, 'track.__proto__');
+    expectJSONError(() => KeyframeTrack.fromJSON({ ...base(), version: 2 }), HermiteJSONRangeError, 'track.version');
+    expectJSONError(
+      () => KeyframeTrack.fromJSON(JSON.parse('{"__proto__": 1}')),
+      HermiteJSONRangeError,
+      'track.__proto__',
+    );
     const clip = { format: 'hermite-clip', version: 1, name: '', duration: 1, tracks: [{ name: 'x', track: [] }] };
-    expectPath(() => Clip.fromJSON(clip), HermiteJSONTypeError, 'clip.tracks[0].track');
-    expectPath(() => Clip.fromJSON({ ...clip, tracks: [{ name: 3 }] }), HermiteJSONTypeError, 'clip.tracks[0].name');
-    expectPath(() => Clip.fromJSON({ ...clip, version: 2 }), HermiteJSONRangeError, 'clip.version');
+    expectJSONError(() => Clip.fromJSON(clip), HermiteJSONTypeError, 'clip.tracks[0].track');
+    expectJSONError(
+      () => Clip.fromJSON({ ...clip, tracks: [{ name: 3 }] }),
+      HermiteJSONTypeError,
+      'clip.tracks[0].name',
+    );
+    expectJSONError(() => Clip.fromJSON({ ...clip, version: 2 }), HermiteJSONRangeError, 'clip.version');
   });
 });
 

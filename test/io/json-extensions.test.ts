@@ -3,27 +3,15 @@ import { describe, expect, test } from 'vitest';
 import { createDocument, documentToJSON, parseDocument } from '../../src/hermite-document.ts';
 import {
   HermiteJSONRangeError,
-  type HermiteJSONSyntaxError,
   HermiteJSONTypeError,
   JSON_LIMITS,
 } from '../../src/io/json-read.ts';
 import type { JSONValue } from '../../src/io/json-value.ts';
 import { HermiteSpline } from '../../src/spline.ts';
 import { type Rng, rng, SEED } from '../support/rng.ts';
+import { expectJSONError, type JSONErrorClass } from './expect-json-error.ts';
 
-type ErrorClass = typeof HermiteJSONTypeError | typeof HermiteJSONRangeError | typeof HermiteJSONSyntaxError;
-
-function expectJSONError(f: () => unknown, type: ErrorClass, path: string, message: RegExp): void {
-  let error: unknown;
-  try {
-    f();
-  } catch (e) {
-    error = e;
-  }
-  expect(error, 'an error').toBeInstanceOf(type);
-  expect((error as HermiteJSONRangeError).path).toBe(path);
-  expect((error as Error).message).toMatch(message);
-}
+type ErrorClass = JSONErrorClass;
 
 const line = () =>
   new HermiteSpline({

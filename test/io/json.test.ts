@@ -23,6 +23,7 @@ import {
 } from '../../src/io/json-read.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
+import { expectJSONError, type JSONErrorClass } from './expect-json-error.ts';
 
 /** A coordinate of varied magnitude: plain, integer, tiny, subnormal, large. */
 function value(r: Rng): number {
@@ -71,20 +72,7 @@ function expectSameSpline(actual: HermiteSpline, expected: HermiteSpline, what =
   }
 }
 
-type ErrorClass = typeof HermiteJSONTypeError | typeof HermiteJSONRangeError | typeof HermiteJSONSyntaxError;
-
-/** Runs `f` and checks the error's class, its `path` and its message. */
-function expectJSONError(f: () => unknown, type: ErrorClass, path: string, message: RegExp): void {
-  let error: unknown;
-  try {
-    f();
-  } catch (e) {
-    error = e;
-  }
-  expect(error, 'expected a throw').toBeInstanceOf(type);
-  expect((error as { path: string }).path).toBe(path);
-  expect((error as Error).message).toMatch(message);
-}
+type ErrorClass = JSONErrorClass;
 
 const LINE: SplineJSON = {
   format: 'hermite-spline',
