@@ -144,11 +144,10 @@ export function parseGLB(bytes: Uint8Array | ArrayBuffer): Mesh {
       throw gltf.rangeError(`${base}.indices`, `entry ${i} = ${indices[i]} is out of range (${count} vertices)`);
     }
   }
-  for (let i = 1; i < uvs.length; i += 2) uvs[i] = 1 - uvs[i]!;
   return checkMesh({
     positions: Float32Array.from(positions),
     normals: Float32Array.from(normals),
-    uvs: Float32Array.from(uvs),
+    uvs: Float32Array.from(uvs, (v, i) => (i % 2 === 1 ? 1 - v : v)), // v flipped back, in double, then rounded
     indices: Uint32Array.from(indices),
   });
 }
