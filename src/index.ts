@@ -107,16 +107,19 @@ export {
   splineFromJSON,
 } from './hermite-document.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
-export { MAX_GLTF_BYTES } from './io/glb.ts';
+export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
 export {
   DOCUMENT_FORMAT,
   type DocumentEntryInit,
   type DocumentOf,
+  type DocumentOptions,
   type HermiteDocumentEntryJSON,
   type HermiteDocumentJSON,
+  type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
+  type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
 export {
@@ -145,7 +148,7 @@ export {
   rotationMinimizingFrames,
 } from './sweep/frames.ts';
 export { FRENET_PARALLEL, frenetFrames } from './sweep/frenet.ts';
-export { MAX_GLB_BYTES, parseGLB, toGLB } from './sweep/glb-mesh.ts';
+export { parseGLB, toGLB } from './sweep/glb-mesh.ts';
 export { MAX_MESH_VERTICES, type Mesh } from './sweep/mesh.ts';
 export { formatFloat32, MAX_OBJ_LENGTH, parseOBJ, toOBJ } from './sweep/obj.ts';
 export { type CornerVectors, HermitePatch, type HermitePatchInit } from './sweep/patch.ts';

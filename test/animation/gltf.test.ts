@@ -3,6 +3,8 @@ import { Clip } from '../../src/animation/clip.ts';
 import { exportGLTF, type GLTFDocument } from '../../src/animation/gltf-export.ts';
 import { importGLTF } from '../../src/animation/gltf-import.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
+import { HermiteJSONRangeError, HermiteJSONSyntaxError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
+import { expectJSONError } from '../io/expect-json-error.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import { gltfCubicSpline, randomTimes } from './helpers.ts';
@@ -269,7 +271,7 @@ describe('glTF errors', () => {
       TypeError,
       /GLB chunk 0 \(JSON\) is not valid UTF-8 at byte 1/,
     ],
-    ['broken JSON text', () => '{"asset": ', TypeError, /glTF text is not valid JSON/],
+    ['broken JSON text', () => '{"asset": ', SyntaxError, /^glTF text: the input is not valid JSON/],
     [
       'version 1.0',
       () =>
@@ -394,6 +396,25 @@ describe('glTF errors', () => {
     const value = input();
     expect(() => importGLTF(value as never)).toThrow(type);
     expect(() => importGLTF(value as never)).toThrow(message);
+  });
+
+  test('errors in the JSON are the strict reader’s: the class says which kind and `path` names the value', () => {
+    const bad = (edit: (doc: Json) => void) => () => importGLTF(withJSON(edit));
+    const sampler = (d: Json) => {
+      d.animations[0].channels[0].sampler = 99;
+    };
+    expectJSONError(bad(sampler), HermiteJSONRangeError, 'animations[0].channels[0].sampler');
+    const target = (d: Json) => {
+      d.animations[0].channels[0].target = 'node';
+    };
+    expectJSONError(
+      bad(target),
+      HermiteJSONTypeError,
+      'animations[0].channels[0].target',
+      /^animations\[0\]\.channels\[0\]\.target must be an object, got "node"$/,
+    );
+    const syntax = expectJSONError(() => importGLTF('{"asset": {}, ]'), HermiteJSONSyntaxError, '');
+    expect((syntax as HermiteJSONSyntaxError).position).toBe(14);
   });
 
   test('non-increasing input times are reported with the accessor and the key', () => {

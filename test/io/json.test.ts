@@ -23,6 +23,7 @@ import {
 } from '../../src/io/json-read.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
+import { expectJSONError, type JSONErrorClass } from './expect-json-error.ts';
 
 /** A coordinate of varied magnitude: plain, integer, tiny, subnormal, large. */
 function value(r: Rng): number {
@@ -71,20 +72,7 @@ function expectSameSpline(actual: HermiteSpline, expected: HermiteSpline, what =
   }
 }
 
-type ErrorClass = typeof HermiteJSONTypeError | typeof HermiteJSONRangeError | typeof HermiteJSONSyntaxError;
-
-/** Runs `f` and checks the error's class, its `path` and its message. */
-function expectJSONError(f: () => unknown, type: ErrorClass, path: string, message: RegExp): void {
-  let error: unknown;
-  try {
-    f();
-  } catch (e) {
-    error = e;
-  }
-  expect(error, 'expected a throw').toBeInstanceOf(type);
-  expect((error as { path: string }).path).toBe(path);
-  expect((error as Error).message).toMatch(message);
-}
+type ErrorClass = JSONErrorClass;
 
 const LINE: SplineJSON = {
   format: 'hermite-spline',
@@ -651,7 +639,7 @@ describe('document validation errors name the JSON path', () => {
       { ...documentWith([]), layers: [] },
       HermiteJSONRangeError,
       'layers',
-      /^layers is not a known key; expected one of format, version, meta, splines$/,
+      /^layers is not a known key; expected one of format, version, meta, extensions, splines$/,
     ],
     ['no splines', { format: 'hermite', version: 1 }, HermiteJSONTypeError, 'splines', /^splines is required/],
     [
@@ -673,7 +661,7 @@ describe('document validation errors name the JSON path', () => {
       docWithThird({ color: 1 }),
       HermiteJSONRangeError,
       'splines[2].color',
-      /expected one of name, spline, interpolation, meta$/,
+      /expected one of name, spline, interpolation, meta, extensions$/,
     ],
     [
       'no name',
@@ -1075,7 +1063,7 @@ describe('createDocument and documentToJSON validate their input', () => {
       () => createDocument([], { title: 'x' } as never),
       HermiteJSONRangeError,
       'options.title',
-      /is not a known key; expected one of meta$/,
+      /is not a known key; expected one of meta, extensions$/,
     ],
     [
       'bad options.meta',
