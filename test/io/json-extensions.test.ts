@@ -1,11 +1,7 @@
 // Document extensions: the structured slot of documents and entries, its round trip and every validation error.
 import { describe, expect, test } from 'vitest';
 import { createDocument, documentToJSON, parseDocument } from '../../src/hermite-document.ts';
-import {
-  HermiteJSONRangeError,
-  HermiteJSONTypeError,
-  JSON_LIMITS,
-} from '../../src/io/json-read.ts';
+import { HermiteJSONRangeError, HermiteJSONTypeError, JSON_LIMITS } from '../../src/io/json-read.ts';
 import type { JSONValue } from '../../src/io/json-value.ts';
 import { HermiteSpline } from '../../src/spline.ts';
 import { type Rng, rng, SEED } from '../support/rng.ts';
