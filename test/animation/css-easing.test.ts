@@ -2,9 +2,9 @@ import { describe, expect, test } from 'vitest';
 import { cssLinearStops } from '../../src/animation/css-easing.ts';
 import { cubicBezierTrack, toCSSCubicBezier } from '../../src/animation/cubic-bezier.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
+import { cssCubicBezier, evalPolyline } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED } from '../support/rng.ts';
-import { cssCubicBezier, evalPolyline } from './helpers.ts';
 
 /** Parses `linear(…)` as CSS Easing Level 2 defines it: missing first/last inputs are 0% and 100%. */
 function parseLinear(css: string): { input: number; output: number }[] {

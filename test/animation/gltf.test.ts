@@ -3,9 +3,9 @@ import { Clip } from '../../src/animation/clip.ts';
 import { exportGLTF, type GLTFDocument } from '../../src/animation/gltf-export.ts';
 import { importGLTF } from '../../src/animation/gltf-import.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
+import { gltfCubicSpline, randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { gltfCubicSpline, randomTimes } from './helpers.ts';
 
 // biome-ignore lint/suspicious/noExplicitAny: the tests read and edit arbitrary glTF JSON.
 type Json = Record<string, any>;

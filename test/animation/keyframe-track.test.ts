@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { TANGENT_MODES } from '../../src/animation/track-options.ts';
+import { randomTimes } from '../support/animation.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { rng, withSeed } from '../support/rng.ts';
-import { randomTimes } from './helpers.ts';
 
 const seed = 0x7a11;
 

@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import type { TangentMode, WrapMode } from '../../src/animation/track-options.ts';
+import { gltfCubicSpline, gltfSlerp, randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { gltfCubicSpline, gltfSlerp, randomTimes } from './helpers.ts';
 
 type R = ReturnType<typeof rng>;
 

@@ -4,9 +4,9 @@ import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import type { TangentMode, WrapMode } from '../../src/animation/track-options.ts';
 import { catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { naturalTangents } from '../../src/tangents/natural.ts';
+import { hermiteSecondDerivatives, randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { fcParams, rng, SEED } from '../support/rng.ts';
-import { hermiteSecondDerivatives, randomTimes } from './helpers.ts';
 
 const WRAPS: WrapMode[] = ['clamp', 'loop', 'ping-pong', 'linear', 'cycle-offset'];
 

@@ -3,8 +3,8 @@ import { Clip } from '../../src/animation/clip.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { MAX_TRACK_KEYS } from '../../src/animation/track-json.ts';
 import { TANGENT_MODES, type TangentMode, WRAP_MODES } from '../../src/animation/track-options.ts';
+import { randomTimes } from '../support/animation.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { randomTimes } from './helpers.ts';
 
 const viaJSON = (t: KeyframeTrack) => KeyframeTrack.fromJSON(JSON.parse(JSON.stringify(t.toJSON())));
 

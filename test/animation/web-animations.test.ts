@@ -5,9 +5,9 @@ import {
   type WebAnimationKeyframe,
   webAnimationTiming,
 } from '../../src/animation/web-animations.ts';
+import { cssCubicBezier, randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED } from '../support/rng.ts';
-import { cssCubicBezier, randomTimes } from './helpers.ts';
 
 /** Plays keyframes as Web Animations does (§5.3): eased progress between neighbouring keyframes, values lerped. */
 function play(frames: WebAnimationKeyframe[], offset: number): number[] {

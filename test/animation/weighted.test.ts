@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { solveWeightedTime } from '../../src/animation/weighted.ts';
+import { randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { randomTimes } from './helpers.ts';
 
 describe("tangentMode 'weighted' (Unity weighted keys, formulas.md F16)", () => {
   test('weights of ⅓ equal the Hermite track: value, velocity and acceleration', () =>

@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import type { WrapMode } from '../../src/animation/track-options.ts';
+import { randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { randomTimes } from './helpers.ts';
 
 // Wrapping maps t to t₀ + f·P with f = (t − t₀)/P − ⌊…⌋; that rounds by a few ulps of |t| ≤ 50 (≈ 1e-14 s), which
 // moves the value by |velocity|·1e-14 ≤ 1e-11 for the velocities here (|v′| ≤ 1e3). 1e-9 leaves a wide margin while

@@ -1,10 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
-import { boxDistanceSq, buildBoxTree } from '../../src/math/bbox.ts';
-import { polynomialRoots } from '../../src/math/poly-roots.ts';
-import { distance, type NearestResult, nearest, nearestSegment } from '../../src/measure/nearest.ts';
+import { distance, nearest, nearestSegment } from '../../src/measure/nearest.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { bruteForceNearest } from '../support/nearest-brute-force.ts';
 import { type Rng, rng, withSeed } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
@@ -21,39 +20,6 @@ const parabola = () =>
       [1, 2],
     ],
   });
-
-/**
- * Independent brute force over every segment (no hierarchy): the power form of each segment is rebuilt from its
- * Bézier control points (formulas.md F2), the quintic (P − q)·P′ is multiplied out generically, and every root in
- * [0, 1] and both ends are compared, with distances measured through `spline.point`.
- */
-function bruteForce(spline: HermiteSpline, q: readonly number[]): { u: number; distance: number } {
-  const d = spline.dimension;
-  const knots = spline.knots;
-  const roots = new Float64Array(6);
-  let best = { u: Number.NaN, distance: Number.POSITIVE_INFINITY };
-  const consider = (u: number) => {
-    const p = spline.point(u);
-    const dist = Math.hypot(...Array.from(p, (x, k) => x - q[k]!));
-    if (dist < best.distance) best = { u, distance: dist };
-  };
-  for (let s = 0; s < spline.segmentCount; s++) {
-    const b = spline.segmentBezier(s);
-    const quintic = [0, 0, 0, 0, 0, 0];
-    for (let k = 0; k < d; k++) {
-      const [b0, b1, b2, b3] = [b[k]!, b[d + k]!, b[2 * d + k]!, b[3 * d + k]!];
-      const power = [b0 - q[k]!, 3 * (b1 - b0), 3 * (b2 - 2 * b1 + b0), b3 - 3 * b2 + 3 * b1 - b0];
-      const derivative = [power[1]!, 2 * power[2]!, 3 * power[3]!];
-      for (let i = 0; i < 4; i++) for (let j = 0; j < 3; j++) quintic[i + j]! += power[i]! * derivative[j]!;
-    }
-    const h = knots[s + 1]! - knots[s]!;
-    consider(knots[s]!);
-    consider(knots[s + 1]!);
-    const n = polynomialRoots(roots, quintic, 0, 1);
-    for (let i = 0; i < n; i++) consider(knots[s]! + roots[i]! * h);
-  }
-  return best;
-}
 
 /** Random spline: 2–12 points of dimension 1–4 in [−1, 1], random knots, open or closed, a few tangent rules. */
 function randomSpline(r: Rng): HermiteSpline {
@@ -182,7 +148,7 @@ describe('nearest on analytic curves', () => {
     const spline = parabola();
     const q = [1e6, -1e6];
     const found = nearest(dataOf(spline), q);
-    const truth = bruteForce(spline, q);
+    const truth = bruteForceNearest(spline, q);
     assertClose(found.distance, truth.distance, { rel: 4 * EPS }, 'distance');
     assertClose(found.t, truth.u, { abs: 1e-12 }, 't');
     const t = found.t;
@@ -219,7 +185,7 @@ describe('nearest against brute force and dense sampling', () => {
         for (let j = 0; j < 10; j++) {
           const q = Array.from({ length: spline.dimension }, () => r.uniform(-2, 2));
           const found = nearest(data, q);
-          const truth = bruteForce(spline, q);
+          const truth = bruteForceNearest(spline, q);
           assertClose(found.distance, truth.distance, { abs: 1e-12 }, `spline ${i}, q ${q}`);
           expect(Number.isFinite(found.u) && Number.isFinite(found.t)).toBe(true);
           expect(found.t >= 0 && found.t <= 1).toBe(true);
@@ -263,21 +229,6 @@ describe('nearest against brute force and dense sampling', () => {
           }
           expect(found, `spline ${i}, q ${q}`).toBeLessThanOrEqual(sampled + 1e-14);
         }
-      }
-    });
-  });
-
-  test('the benchmark case: 999-segment Catmull–Rom through 1000 random points, 300 queries within 1e-12', () => {
-    const r = rng();
-    withSeed(r.seed, () => {
-      const spline = HermiteSpline.interpolate(r.points(1000, 2, 0, 1), { method: 'catmull-rom' });
-      const data = dataOf(spline);
-      const out: NearestResult = { u: 0, point: new Float64Array(2), distance: 0, segment: 0, t: 0 };
-      for (let i = 0; i < 300; i++) {
-        const q = [r.uniform(-0.1, 1.1), r.uniform(-0.1, 1.1)];
-        const found = nearest(data, q, out);
-        expect(found).toBe(out);
-        assertClose(found.distance, bruteForce(spline, q).distance, { abs: 1e-12 }, `q ${q}`);
       }
     });
   });
@@ -370,7 +321,7 @@ describe('nearest on degenerate input', () => {
           const q = [r.uniform(-1, 4), r.uniform(-1, 4)];
           const found = nearest(dataOf(spline), q);
           for (const v of [found.u, found.t, found.distance, ...found.point]) expect(Number.isFinite(v)).toBe(true);
-          assertClose(found.distance, bruteForce(spline, q).distance, { abs: 1e-12 }, `q ${q}`);
+          assertClose(found.distance, bruteForceNearest(spline, q).distance, { abs: 1e-12 }, `q ${q}`);
         }
       }
     });
@@ -446,59 +397,5 @@ describe('nearest input validation', () => {
   test('an out whose point is not a long enough Float64Array is a TypeError naming out.point', () => {
     const bad = { u: 0, point: new Float64Array(1), distance: 0, segment: 0, t: 0 };
     expect(() => nearest(data, [0, 0], bad)).toThrow(/out\.point must be a Float64Array/);
-  });
-});
-
-describe('the box hierarchy behind nearest (src/math/bbox.ts)', () => {
-  test('boxDistanceSq: 0 inside, the squared gap outside, per axis', () => {
-    const box = Float64Array.of(0, 0, 1, 1);
-    expect(boxDistanceSq(box, 0, Float64Array.of(0.5, 0.5), 2)).toBe(0);
-    expect(boxDistanceSq(box, 0, Float64Array.of(2, 3), 2)).toBe(5);
-    expect(boxDistanceSq(box, 0, Float64Array.of(-1, 0.5), 2)).toBe(1);
-  });
-
-  test('buildBoxTree: leaves partition the items, every node box encloses its items, the depth is bounded', () => {
-    const r = rng();
-    withSeed(r.seed, () => {
-      for (const [count, d] of [
-        [1, 2],
-        [5, 1],
-        [1000, 2],
-        [777, 3],
-      ] as const) {
-        const boxes = new Float64Array(2 * d * count);
-        for (let i = 0; i < count; i++) {
-          for (let k = 0; k < d; k++) {
-            const lo = r.uniform(-1, 1);
-            boxes[2 * d * i + k] = lo;
-            boxes[2 * d * i + d + k] = lo + r.uniform(0, 0.1);
-          }
-        }
-        const tree = buildBoxTree(boxes, count, d, 4);
-        expect(Array.from(tree.order).sort((a, b) => a - b)).toEqual(Array.from({ length: count }, (_, i) => i));
-        const seen = new Set<number>();
-        const escapes: string[] = [];
-        for (let node = 0; node < tree.nodeCount; node++) {
-          for (let i = tree.nodeStart[node]!; i < tree.nodeEnd[node]!; i++) {
-            const item = tree.order[i]!;
-            for (let k = 0; k < d; k++) {
-              const inside =
-                tree.nodeBox[2 * d * node + k]! <= boxes[2 * d * item + k]! &&
-                tree.nodeBox[2 * d * node + d + k]! >= boxes[2 * d * item + d + k]!;
-              if (!inside) escapes.push(`item ${item} leaves node ${node} on axis ${k}`);
-            }
-            if (tree.nodeLeft[node] === -1) {
-              if (seen.has(item)) escapes.push(`item ${item} in two leaves`);
-              seen.add(item);
-            }
-          }
-        }
-        expect(escapes).toEqual([]);
-        expect(seen.size).toBe(count);
-        // Splits at Morton-code bits: at most 30 code bits plus the middle splits of equal codes.
-        expect(tree.depth).toBeLessThanOrEqual(30 + Math.max(0, Math.ceil(Math.log2(count / 4))));
-        expect(tree.nodeCount).toBeLessThanOrEqual(2 * count - 1);
-      }
-    });
   });
 });

@@ -2,7 +2,30 @@
  * Seeded random numbers for tests (mulberry32). `SEED=1234 npm run test:unit` reproduces a run; every test that
  * draws from it should report `seed` when it fails (use {@link withSeed}).
  */
-export const SEED: number = process.env.SEED ? Number(process.env.SEED) >>> 0 : 0x5eed1234;
+
+/** The suite's seed when `SEED` is unset or empty. */
+export const DEFAULT_SEED = 0x5eed1234;
+
+/**
+ * Reads a seed from the text of the `SEED` environment value: unset or empty gives {@link DEFAULT_SEED}; otherwise it
+ * must be an integer (decimal, or 0x… hex) in [−2³¹, 2³² − 1], the range of both the unsigned seeds this module
+ * prints and the signed seeds fast-check prints. It is returned as an unsigned 32-bit integer (`>>> 0`). Anything
+ * else (`SEED=abc`, `SEED=1.5`, `SEED=1e3`, `SEED= `, `SEED=4294967296`) is a RangeError naming SEED and the value,
+ * rather than the silent 0 that `Number(text) >>> 0` made of it.
+ */
+export function parseSeed(text: string | undefined): number {
+  if (text === undefined || text === '') return DEFAULT_SEED;
+  const value = /^\s*([+-]?\d+|0[xX][\da-fA-F]+)\s*$/.test(text) ? Number(text) : Number.NaN;
+  if (!(value >= -(2 ** 31) && value <= 2 ** 32 - 1)) {
+    throw new RangeError(
+      `SEED must be an integer in [-2147483648, 4294967295] (decimal or 0x hex), got ${JSON.stringify(text)}`,
+    );
+  }
+  return value >>> 0;
+}
+
+/** The suite's seed: `parseSeed(process.env.SEED)`. */
+export const SEED: number = parseSeed(process.env.SEED);
 
 /** A deterministic generator of uniform numbers in [0, 1). */
 export interface Rng {

@@ -1,7 +1,7 @@
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
 import { extrude, lathe } from '../../src/sweep/extrude.ts';
-import { expectClosedOriented, normalAgreement, weldByPosition } from './support.ts';
+import { expectClosedOriented, normalAgreement, weldByPosition } from '../support/sweep.ts';
 
 /** A closed square with zero tangents at its corners: four straight segments meeting at corners. */
 const square = new HermiteSpline({

@@ -4,7 +4,7 @@ import { HermitePatch } from '../../src/sweep/patch.ts';
 import { HermiteSurface } from '../../src/sweep/surface.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { allFinite, cross, normalAgreement, topology, weldByPosition } from './support.ts';
+import { allFinite, cross, normalAgreement, topology, weldByPosition } from '../support/sweep.ts';
 
 type V3 = number[];
 const corners = (f: (i: number, j: number) => V3) => [

@@ -7,7 +7,14 @@ import { rotationMinimizingFrames } from '../../src/sweep/frames.ts';
 import { sweep } from '../../src/sweep/sweep.ts';
 import { assertClose } from '../support/assert.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { allFinite, expectClosedOriented, linspace, normalAgreement, topology, weldByPosition } from './support.ts';
+import {
+  allFinite,
+  expectClosedOriented,
+  linspace,
+  normalAgreement,
+  topology,
+  weldByPosition,
+} from '../support/sweep.ts';
 
 const circle = (r: number) =>
   HermiteSpline.interpolate(

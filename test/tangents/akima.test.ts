@@ -4,7 +4,7 @@ import { akimaRule, akimaTangents, makimaRule } from '../../src/tangents/akima.t
 import type { ResolvedEnds } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams, rng, withSeed } from '../support/rng.ts';
-import { makeProblem, randomKnots, segmentSecondDerivative } from './local-problem.ts';
+import { makeProblem, randomKnots, segmentSecondDerivative } from '../support/tangent-problem.ts';
 
 /** Knot spacings of the random problems: [0.2, 2). */
 const KNOT_STEP_MIN = 0.2;

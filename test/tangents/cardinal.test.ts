@@ -4,7 +4,7 @@ import { cardinalRule, cardinalTangents } from '../../src/tangents/cardinal.ts';
 import { catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams } from '../support/rng.ts';
-import { makeProblem, problemOf, randomCase, termScale } from './local-problem.ts';
+import { makeProblem, problemOf, randomCase, termScale } from '../support/tangent-problem.ts';
 
 const fill = (n: number, x: number) => new Float64Array(n).fill(x);
 

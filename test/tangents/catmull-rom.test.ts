@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { catmullRomRule, catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams, rng, SEED, withSeed } from '../support/rng.ts';
-import { at, knotsFrom, makeProblem, termScale } from './local-problem.ts';
+import { at, knotsFrom, makeProblem, termScale } from '../support/tangent-problem.ts';
 
 describe('catmullRomTangents: hand examples', () => {
   it('1D uniform, x = u²: interior (x_{i+1} − x_{i−1})/2, natural ends', () => {

@@ -4,7 +4,7 @@ import { catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { finiteDifferenceRule, finiteDifferenceTangents } from '../../src/tangents/finite-difference.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams } from '../support/rng.ts';
-import { knotsFrom, makeProblem, problemOf, randomCase, termScale } from './local-problem.ts';
+import { knotsFrom, makeProblem, problemOf, randomCase, termScale } from '../support/tangent-problem.ts';
 
 describe('finiteDifferenceTangents', () => {
   it('hand example, non-uniform: the mean of the chord velocities', () => {

@@ -6,7 +6,7 @@ import { kochanekBartelsRule, kochanekBartelsTangents } from '../../src/tangents
 import type { TangentProblem } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose, maxAbsDiff } from '../support/assert.ts';
 import { fcParams, rng, SEED, withSeed } from '../support/rng.ts';
-import { at, knotsFrom, makeProblem, problemOf, randomCase, termScale } from './local-problem.ts';
+import { at, knotsFrom, makeProblem, problemOf, randomCase, termScale } from '../support/tangent-problem.ts';
 
 const fill = (n: number, x: number) => new Float64Array(n).fill(x);
 const zeros = (n: number) => new Float64Array(n);

@@ -19,7 +19,7 @@ import {
   randomCase,
   termScale,
   withProblem,
-} from './local-problem.ts';
+} from '../support/tangent-problem.ts';
 
 const openCase = randomCase.map((c) => (c.closed ? { ...c, closed: false, intervals: c.intervals.slice(1) } : c));
 

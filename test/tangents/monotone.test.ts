@@ -4,7 +4,7 @@ import { monotoneRule, monotoneTangents } from '../../src/tangents/monotone.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams, rng, withSeed } from '../support/rng.ts';
-import { makeProblem, randomKnots, segmentSecondDerivative } from './local-problem.ts';
+import { makeProblem, randomKnots, segmentSecondDerivative } from '../support/tangent-problem.ts';
 
 /** Knot spacings of the random problems: [0.05, 5). */
 const KNOT_STEP_MIN = 0.05;

@@ -4,7 +4,7 @@ import { naturalRule, naturalTangents } from '../../src/tangents/natural.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams, type Rng, rng, withSeed } from '../support/rng.ts';
-import { makeProblem } from './local-problem.ts';
+import { makeProblem } from '../support/tangent-problem.ts';
 
 function problem(points: number[][], knots: number[], ends: ResolvedEnds = { kind: 'default' }, closed = false) {
   return makeProblem(points, knots, { ends, closed });

@@ -8,7 +8,7 @@ import { catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { finiteDifferenceTangents } from '../../src/tangents/finite-difference.ts';
 import { kochanekBartelsTangents } from '../../src/tangents/kochanek-bartels.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
-import type { Rng } from '../support/rng.ts';
+import type { Rng } from './rng.ts';
 
 /** Builds a problem from nested points. Knots default to 0, 1, 2, … (n + 1 of them when closed). */
 export function makeProblem(

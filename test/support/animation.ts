@@ -1,7 +1,7 @@
 /**
  * Independent oracles for the animation tests: written from the specifications, sharing no code with src/animation.
  */
-import type { Rng } from '../support/rng.ts';
+import type { Rng } from './rng.ts';
 
 /** Strictly increasing times: a random start in [−2, 2] and spacings in [lo, hi]. */
 export function randomTimes(r: Rng, n: number, lo = 0.1, hi = 2, start = r.uniform(-2, 2)): number[] {

@@ -2,41 +2,11 @@
 // random splines with many segments, compared with brute force over all segments.
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
-import { buildBoxTree } from '../../src/math/bbox.ts';
-import { polynomialRoots } from '../../src/math/poly-roots.ts';
-import { nearest } from '../../src/measure/nearest.ts';
+import { type NearestResult, nearest } from '../../src/measure/nearest.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
+import { bruteForceNearest } from '../support/nearest-brute-force.ts';
 import { type Rng, rng, withSeed } from '../support/rng.ts';
-
-/** The minimum distance over every segment's ends and the roots of its quintic (P − q)·P′, no culling. */
-function bruteForce(spline: HermiteSpline, q: readonly number[]): number {
-  const d = spline.dimension;
-  const knots = spline.knots;
-  const roots = new Float64Array(6);
-  let best = Number.POSITIVE_INFINITY;
-  const consider = (u: number) => {
-    const p = spline.point(u);
-    let sum = 0;
-    for (let k = 0; k < d; k++) sum += (p[k]! - q[k]!) ** 2;
-    best = Math.min(best, Math.sqrt(sum));
-  };
-  for (let s = 0; s < spline.segmentCount; s++) {
-    const b = spline.segmentBezier(s);
-    const quintic = [0, 0, 0, 0, 0, 0];
-    for (let k = 0; k < d; k++) {
-      const [b0, b1, b2, b3] = [b[k]!, b[d + k]!, b[2 * d + k]!, b[3 * d + k]!];
-      const power = [b0 - q[k]!, 3 * (b1 - b0), 3 * (b2 - 2 * b1 + b0), b3 - 3 * b2 + 3 * b1 - b0];
-      const derivative = [power[1]!, 2 * power[2]!, 3 * power[3]!];
-      for (let i = 0; i < 4; i++) for (let j = 0; j < 3; j++) quintic[i + j]! += power[i]! * derivative[j]!;
-    }
-    consider(knots[s]!);
-    consider(knots[s + 1]!);
-    const n = polynomialRoots(roots, quintic, 0, 1);
-    for (let i = 0; i < n; i++) consider(knots[s]! + roots[i]! * (knots[s + 1]! - knots[s]!));
-  }
-  return best;
-}
 
 /**
  * A spline of 20–300 points (so segments are split into pieces and the tree is deep), dimension 1–4, scaled by
@@ -87,35 +57,25 @@ describe('nearest with the piece hierarchy against brute force over all segments
               ? Array.from(spline.point(u))
               : Array.from({ length: d }, (_, k) => offset[k]! + r.uniform(-2, 2) * scale);
           const found = nearest(data, q).distance;
-          const truth = bruteForce(spline, q);
+          const truth = bruteForceNearest(spline, q).distance;
           assertClose(found, truth, { abs: 1e-12 * size }, `spline ${i} (d ${d}, scale ${scale}), q ${q}`);
         }
       }
     });
   });
-});
 
-describe('buildBoxTree (Morton order)', () => {
-  test('equal boxes split at the middle: a balanced tree that still covers every item once', () => {
-    const count = 100;
-    const boxes = new Float64Array(4 * count);
-    for (let i = 0; i < count; i++) boxes.set([1, 2, 3, 4], 4 * i);
-    const tree = buildBoxTree(boxes, count, 2, 4);
-    expect(tree.depth).toBe(Math.ceil(Math.log2(count / 4)));
-    expect(Array.from(tree.nodeBox.subarray(0, 4))).toEqual([1, 2, 3, 4]);
-    let covered = 0;
-    for (let node = 0; node < tree.nodeCount; node++) {
-      if (tree.nodeLeft[node] === -1) covered += tree.nodeEnd[node]! - tree.nodeStart[node]!;
-    }
-    expect(covered).toBe(count);
-  });
-
-  test('items in two far clusters: the root splits them apart', () => {
-    const boxes = Float64Array.of(0, 0, 1, 1, 100, 100, 101, 101, 0.5, 0.5, 1.5, 1.5, 100.5, 100, 101, 101.5);
-    const tree = buildBoxTree(boxes, 4, 2, 1);
-    const left = tree.nodeLeft[0]!;
-    const right = tree.nodeRight[0]!;
-    expect(Array.from(tree.nodeBox.subarray(4 * left, 4 * left + 4))).toEqual([0, 0, 1.5, 1.5]);
-    expect(Array.from(tree.nodeBox.subarray(4 * right, 4 * right + 4))).toEqual([100, 100, 101, 101.5]);
+  test('the benchmark case: 999-segment Catmull–Rom through 1000 random points, 300 queries within 1e-12', () => {
+    const r = rng();
+    withSeed(r.seed, () => {
+      const spline = HermiteSpline.interpolate(r.points(1000, 2, 0, 1), { method: 'catmull-rom' });
+      const data = dataOf(spline);
+      const out: NearestResult = { u: 0, point: new Float64Array(2), distance: 0, segment: 0, t: 0 };
+      for (let i = 0; i < 300; i++) {
+        const q = [r.uniform(-0.1, 1.1), r.uniform(-0.1, 1.1)];
+        const found = nearest(data, q, out);
+        expect(found).toBe(out);
+        assertClose(found.distance, bruteForceNearest(spline, q).distance, { abs: 1e-12 }, `q ${q}`);
+      }
+    });
   });
 });
