@@ -4,10 +4,76 @@
  * golden-section search), with the speed from `evaluateSegment` (dP/du per coordinate) rather than the library's
  * centred quartic. The grading (46 halvings by default towards each end of each piece) resolves the kinks at cusps
  * and the δ-scale of near-cusps (a root of |P′|² at distance δ from the axis is resolved by cells of width ≈ δ).
+ * The Gauss–Legendre rules are computed here ({@link legendreRule}), so the reference shares no code with src/math.
  */
 
 import { evaluateSegment, type SplineData, segmentCountOf } from '../../src/core/spline-data.ts';
-import { gaussLegendre } from '../../src/math/gauss-legendre.ts';
+
+/** An n-point Gauss–Legendre rule on [−1, 1]: nodes in increasing order, symmetric exactly, and their weights. */
+export interface LegendreRule {
+  readonly nodes: Float64Array;
+  readonly weights: Float64Array;
+}
+
+const legendreRules = new Map<number, LegendreRule>();
+
+/** Fractional bits of the fixed-point arithmetic in {@link legendreRule}: 2⁻²⁵⁶, far below a double's 2⁻⁵³. */
+const FRACTION = 256n;
+const ONE = 1n << FRACTION;
+const fixed = (x: number): bigint => BigInt(Math.round(x * 2 ** 52)) << (FRACTION - 52n);
+const times = (a: bigint, b: bigint): bigint => (a * b) >> FRACTION;
+const over = (a: bigint, b: bigint): bigint => (a << FRACTION) / b;
+/** A fixed-point value rounded to the nearest double (`Number` of a BigInt rounds to nearest; 2²⁵⁶ is exact). */
+const toDouble = (a: bigint): number => Number(a) / 2 ** 256;
+
+/** Pₙ(x) and Pₙ₋₁(x) in fixed point, by Bonnet's recurrence (k + 1)·P_{k+1} = (2k + 1)·x·P_k − k·P_{k−1}. */
+function legendrePair(n: number, x: bigint): [bigint, bigint] {
+  let previous = ONE;
+  let current = x;
+  for (let k = 1n; k < BigInt(n); k++)
+    [previous, current] = [current, ((2n * k + 1n) * times(x, current) - k * previous) / (k + 1n)];
+  return [current, previous];
+}
+
+/**
+ * The n-point Gauss–Legendre rule (1 ≤ n ≤ 64), memoized, computed in 256-bit fixed-point integer arithmetic (BigInt)
+ * and rounded once to doubles. It shares no code with src/math/gauss-legendre.ts, and not its arithmetic either
+ * (Newton in doubles, a double-double last step and a first-order weight correction there). The nodes are the roots
+ * of Pₙ: Newton's method x ← x − Pₙ(x)/Pₙ′(x), Pₙ′(x) = n·(x·Pₙ(x) − Pₙ₋₁(x))/(x² − 1), from the usual guesses
+ * xᵢ ≈ cos(π(i + ¾)/(n + ½)) (Numerical Recipes, 3rd ed., §4.6.1), until a step is below 2⁻²⁰⁰; the weights are
+ * wᵢ = 2(1 − xᵢ²)/(n·Pₙ₋₁(xᵢ))² (A&S 25.4.29, wᵢ = 2/((1 − xᵢ²)·Pₙ′(xᵢ)²), with (1 − x²)·Pₙ′ = n·(Pₙ₋₁ − x·Pₙ))
+ * at the fixed-point root. The recurrence loses a few of the 256 bits, so nodes and weights are the correctly rounded
+ * doubles (test/support/reference-length.test.ts checks closed forms and the exactness on polynomials).
+ */
+export function legendreRule(n: number): LegendreRule {
+  if (!Number.isInteger(n) || n < 1 || n > 64) throw new RangeError(`n must be an integer in [1, 64], got ${n}`);
+  const cached = legendreRules.get(n);
+  if (cached) return cached;
+  const nodes = new Float64Array(n);
+  const weights = new Float64Array(n);
+  const N = BigInt(n);
+  const weight = (x: bigint) => {
+    const q = N * legendrePair(n, x)[1];
+    return toDouble(over(2n * (ONE - times(x, x)), times(q, q)));
+  };
+  const tiny = 1n << (FRACTION - 200n);
+  for (let i = 0; i < n >> 1; i++) {
+    let x = fixed(Math.cos((Math.PI * (i + 0.75)) / (n + 0.5)));
+    for (let step = 0; step < 60; step++) {
+      const [p, q] = legendrePair(n, x);
+      const dx = over(p, over(N * (times(x, p) - q), times(x, x) - ONE));
+      x -= dx;
+      if ((dx < 0n ? -dx : dx) < tiny) break;
+    }
+    nodes[n - 1 - i] = toDouble(x);
+    nodes[i] = -nodes[n - 1 - i]!;
+    weights[i] = weights[n - 1 - i] = weight(x);
+  }
+  if (n % 2 === 1) weights[n >> 1] = weight(0n); // nodes[n >> 1] = 0
+  const rule = { nodes, weights };
+  legendreRules.set(n, rule);
+  return rule;
+}
 
 /** |dP/du| of segment s at local t. */
 export function speedU(data: SplineData, s: number, t: number, buf: Float64Array): number {
@@ -55,7 +121,7 @@ export function refSegment(
   if (t0 === t1) return 0;
   const buf = new Float64Array(data.dimension);
   const h = data.knots[s + 1]! - data.knots[s]!;
-  const { nodes, weights } = gaussLegendre(order);
+  const { nodes, weights } = legendreRule(order);
   const gl = (a: number, b: number) => {
     let sum = 0;
     for (let i = 0; i < order; i++)
