@@ -3,18 +3,10 @@
 import { describe, expect, test } from 'vitest';
 import { fromSVGPath, HermiteSpline, type PathSink } from '../src/index.ts';
 import { assertClose, assertVectorClose } from './support/assert.ts';
+import { PARABOLA, PARABOLA_LENGTH, PH_CUBIC, PH_CUBIC_LENGTH, splineOf } from './support/oracles.ts';
 
 // P0=(0,0), R0=(1,0), P1=(1,1), R1=(1,2) on knots [0, 1] traces (u, u²) exactly.
-const parabola = new HermiteSpline({
-  points: [
-    [0, 0],
-    [1, 1],
-  ],
-  tangents: [
-    [1, 0],
-    [1, 2],
-  ],
-});
+const parabola = splineOf(PARABOLA);
 
 describe('measurement methods', () => {
   test('nearest and distance: a point on the normal of (u, u²) at u = ½', () => {
@@ -72,24 +64,15 @@ describe('measurement methods', () => {
 });
 
 describe('arc length methods', () => {
-  const exact = Math.sqrt(5) / 2 + Math.log(2 + Math.sqrt(5)) / 4;
+  const exact = PARABOLA_LENGTH;
   test('length of (u, u²) is ½√5 + ¼·ln(2 + √5) within the requested accuracy', () => {
     for (const accuracy of [1e-3, 1e-6, 1e-9, 1e-12]) {
       assertClose(parabola.length(accuracy), exact, { abs: accuracy }, `accuracy ${accuracy}`);
     }
   });
   test('the Pythagorean-hodograph cubic P0=(0,0), R0=(0,3), P1=(1,0), R1=(0,−3) has length exactly 2', () => {
-    const ph = new HermiteSpline({
-      points: [
-        [0, 0],
-        [1, 0],
-      ],
-      tangents: [
-        [0, 3],
-        [0, -3],
-      ],
-    });
-    assertClose(ph.length(1e-12), 2, { abs: 1e-12 }, 'length');
+    const ph = splineOf(PH_CUBIC);
+    assertClose(ph.length(1e-12), PH_CUBIC_LENGTH, { abs: 1e-12 }, 'length');
     assertClose(ph.lengthAt(0.5, 1e-12), 1, { abs: 1e-12 }, 'half length by symmetry');
     assertClose(ph.parameterAtLength(1, 1e-12), 0.5, { abs: 1e-11 }, 'inverse');
     assertVectorClose(ph.pointAtLength(1, undefined, 1e-12), ph.point(0.5), { abs: 1e-11 }, 'pointAtLength');

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline, TANGENT_METHODS, type TangentMethod } from '../src/index.ts';
 import { assertClose, assertVectorClose } from './support/assert.ts';
+import { PARABOLA, splineOf } from './support/oracles.ts';
 import { fcParams, rng, SEED, withSeed } from './support/rng.ts';
 
 const EPS = Number.EPSILON;
@@ -24,16 +25,7 @@ const magnitude = (points: number[][]) => Math.max(1, ...points.flat().map(Math.
 
 describe('evaluation against analytic curves', () => {
   test('p0=(0,0), m0=(1,0), p1=(1,1), m1=(1,2) is exactly (u, u²)', () => {
-    const s = new HermiteSpline({
-      points: [
-        [0, 0],
-        [1, 1],
-      ],
-      tangents: [
-        [1, 0],
-        [1, 2],
-      ],
-    });
+    const s = splineOf(PARABOLA);
     for (let j = 0; j <= 16; j++) {
       const u = j / 16;
       // Dyadic u: every operation is exact, so the result is exact.

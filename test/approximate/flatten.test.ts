@@ -2,6 +2,7 @@ import { describe, expect, test } from 'vitest';
 import { flatten, MAX_FLATTEN_POINTS } from '../../src/approximate/flatten.ts';
 import type { PolylineSink } from '../../src/core/path-sink.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { bezierCircle } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 /** A sink that records the polyline and the calls. */
@@ -211,26 +212,9 @@ describe('flatten(data, tolerance, sink): Hausdorff distance ≤ tolerance', () 
 });
 
 describe('flatten point counts', () => {
-  // A circle of radius r from 4 Hermite quarter arcs (k = 4/3·tan(π/8)): a polyline with vertices on a circle and
+  // A circle of radius r from 4 Bézier quarter arcs (handle 4/3·tan(π/8)): a polyline with vertices on a circle and
   // deviation ≤ tol needs ≥ π/acos(1 − tol/r) edges; the flattening should be within a few percent of that.
-  function circle(r: number): HermiteSpline {
-    const k = (4 / 3) * Math.tan(Math.PI / 8) * 3 * r; // R = 3·(B1 − B0)
-    return new HermiteSpline({
-      points: [
-        [r, 0],
-        [0, r],
-        [-r, 0],
-        [0, -r],
-      ],
-      tangents: [
-        [0, k],
-        [-k, 0],
-        [0, -k],
-        [k, 0],
-      ],
-      closed: true,
-    });
-  }
+  const circle = bezierCircle;
 
   test.each([1e-1, 1e-2, 1e-3, 1e-4])(
     'a circle of radius 100 at tolerance %s needs close to the optimal count',

@@ -16,6 +16,7 @@ import {
 } from '../../src/core/basis.ts';
 import { identity4, invert4, multiply4, solve4 } from '../../src/math/matrix4.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { geometryOf, PARABOLA } from '../support/oracles.ts';
 import { fcParams } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
@@ -347,7 +348,7 @@ describe('powerCoefficients(M, g, dimension)', () => {
   it('HERMITE with g = [0, 1, 0, 3] is x(t) = t³: [1, 0, 0, 0]; 2D layout is coordinate-major', () => {
     expect(Array.from(powerCoefficients(HERMITE, [0, 1, 0, 3], 1))).toEqual([1, 0, 0, 0]);
     // (t, t²): x = t → [0, 0, 1, 0], y = t² → [0, 1, 0, 0]
-    expect(Array.from(powerCoefficients(HERMITE, [0, 0, 1, 1, 1, 0, 1, 2], 2))).toEqual([0, 0, 1, 0, 0, 1, 0, 0]);
+    expect(Array.from(powerCoefficients(HERMITE, geometryOf(PARABOLA), 2))).toEqual([0, 0, 1, 0, 0, 1, 0, 0]);
   });
 
   it('powerDerivative of powerCoefficients equals Σ blend(M, t, order)·g for every basis and order 0..3', () => {

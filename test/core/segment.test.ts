@@ -18,6 +18,7 @@ import {
 } from '../../src/core/segment.ts';
 import { HermiteSegment } from '../../src/hermite-segment.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { geometryOf, PARABOLA } from '../support/oracles.ts';
 import { fcParams } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
@@ -106,7 +107,7 @@ describe('evaluation: eq [4] blending, eq [5] matrix and Horner agree', () => {
   });
 
   it('the parabola p0=(0,0), r0=(1,0), p1=(1,1), r1=(1,2) is exactly (t, t²)', () => {
-    const g = [0, 0, 1, 1, 1, 0, 1, 2];
+    const g = geometryOf(PARABOLA);
     for (const t of [0, 0.25, 0.5, 0.75, 1]) expect(Array.from(segmentPoint(g, 2, t))).toEqual([t, t * t]);
     expect(Array.from(segmentDerivative(g, 2, 0.75, 3))).toEqual([0, 0]);
   });
@@ -214,16 +215,7 @@ describe('split, subsegment, reverse', () => {
 
 describe('Hermite ⇄ cubic Bézier (F2)', () => {
   it('hermiteToBezier of the parabola (t, t²) is [(0,0), (⅓,0), (⅔,⅓), (1,1)]', () => {
-    expect(Array.from(hermiteToBezier([0, 0, 1, 1, 1, 0, 1, 2], 2))).toEqual([
-      0,
-      0,
-      1 / 3,
-      0,
-      1 - 1 / 3,
-      1 - 2 / 3,
-      1,
-      1,
-    ]);
+    expect(Array.from(hermiteToBezier(geometryOf(PARABOLA), 2))).toEqual([0, 0, 1 / 3, 0, 1 - 1 / 3, 1 - 2 / 3, 1, 1]);
   });
 
   it('bezierToHermite(hermiteToBezier(g)) = g to 16ε·max|g| (a round trip through P0 + R0/3)', () => {
@@ -308,7 +300,7 @@ describe('segmentToQuadratics (F18)', () => {
   });
 
   it('a cubic that is really a quadratic gives 1 piece, bound 0 and its exact quadratic control point', () => {
-    const { count, quads, bound } = segmentToQuadratics([0, 0, 1, 1, 1, 0, 1, 2], 2, 1e-9); // (t, t²)
+    const { count, quads, bound } = segmentToQuadratics(geometryOf(PARABOLA), 2, 1e-9); // (t, t²)
     expect({ count, bound, quads: Array.from(quads) }).toEqual({ count: 1, bound: 0, quads: [0, 0, 0.5, 0, 1, 1] });
   });
 

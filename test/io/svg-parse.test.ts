@@ -3,9 +3,10 @@ import { arcCubicError, arcPieceCount, endpointToCenter } from '../../src/io/svg
 import { MAX_SVG_COORDINATE, MAX_SVG_PATH_LENGTH, MAX_SVG_SEGMENTS } from '../../src/io/svg-parse.ts';
 import { toSVGPath } from '../../src/io/svg-write.ts';
 import { dataOf, fromSVGPath, type HermiteSpline } from '../../src/spline.ts';
+import { QUARTER_ARC_HANDLE } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
-const K = (4 / 3) * Math.tan(Math.PI / 8); // the quarter-circle handle, 0.5522847…
+const K = QUARTER_ARC_HANDLE; // 4/3·tan(π/8) = 0.5522847…
 const H = Math.SQRT1_2;
 
 /** Every segment's Bézier controls [x0, y0, x1, y1, x2, y2, x3, y3]. */

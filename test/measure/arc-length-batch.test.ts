@@ -5,6 +5,7 @@ import { arcLengthTable, lengthAt, parameterAtLength, splineLength } from '../..
 import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
+import { knotCusp, SEMICUBICAL, splineOf } from '../support/oracles.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** The reference s(u): `lengthAt` at 1e-14 (itself checked against an independent quadrature in arc-length.test.ts). */
@@ -112,34 +113,8 @@ describe('parametersAtLengths', () => {
   });
 
   it('the cusp at a knot and the semicubical cusp inside a segment', () => {
-    const knotCusp = dataOf(
-      new HermiteSpline({
-        points: [
-          [0, 0],
-          [1, 1],
-          [2, 0],
-        ],
-        tangents: [
-          [1, 2],
-          [0, 0],
-          [1, -2],
-        ],
-      }),
-    );
     // ((t − ½)², (t − ½)³) on [0, 1]: zero speed at t = ½.
-    const semicubical = dataOf(
-      new HermiteSpline({
-        points: [
-          [0.25, -0.125],
-          [0.25, 0.125],
-        ],
-        tangents: [
-          [-1, 0.75],
-          [1, 0.75],
-        ],
-      }),
-    );
-    for (const data of [knotCusp, semicubical]) {
+    for (const data of [dataOf(knotCusp()), dataOf(splineOf(SEMICUBICAL))]) {
       const L = splineLength(data, 1e-12);
       const targets = [0, 0.25, 0.5 - 1e-7, 0.5, 0.5, 0.5 + 1e-7, 0.75, 1].map((f) => f * L);
       for (const a of [1e-6, 1e-9, 1e-12]) checkAgainstSingle(data, targets, a, `cusp, accuracy ${a}`);

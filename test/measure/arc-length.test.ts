@@ -16,6 +16,16 @@ import { integrateSpeed, MAX_SPLITS } from '../../src/measure/arc-length-quadrat
 import { speedSplits } from '../../src/measure/arc-length-speed.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
+import {
+  knotCusp,
+  PARABOLA,
+  PARABOLA_LENGTH,
+  PH_CUBIC,
+  PH_CUBIC_LENGTH,
+  SEMICUBICAL,
+  SEMICUBICAL_LENGTH,
+  splineOf,
+} from '../support/oracles.ts';
 import { refCumulative, refSegment } from '../support/reference-length.ts';
 import { fcParams, type Rng, rng, withSeed } from '../support/rng.ts';
 
@@ -44,11 +54,9 @@ function segment(p0: Vec, r0: Vec, p1: Vec, r1: Vec, h = 1): SplineData {
   );
 }
 
-const PARABOLA = segment([0, 0], [1, 0], [1, 1], [1, 2]); // (t, t²)
-const PARABOLA_LENGTH = 0.5 * Math.sqrt(5) + 0.25 * Math.log(2 + Math.sqrt(5));
-const PYTHAGOREAN = segment([0, 0], [0, 3], [1, 0], [0, -3]); // speed 3(1 − 2t + 2t²), length 2
-const SEMICUBICAL = segment([0.25, -0.125], [-1, 0.75], [0.25, 0.125], [1, 0.75]); // ((t−½)², (t−½)³)
-const SEMICUBICAL_LENGTH = 61 / 108; // 2·∫₀^½ x·√(4 + 9x²) dx = 2·((25/4)^{3/2} − 8)/27
+const PARABOLA_DATA = dataOf(splineOf(PARABOLA)); // (t, t²)
+const PYTHAGOREAN = dataOf(splineOf(PH_CUBIC)); // speed 3(1 − 2t + 2t²), length 2
+const SEMICUBICAL_DATA = dataOf(splineOf(SEMICUBICAL)); // ((t−½)², (t−½)³)
 
 const ACCURACIES = Array.from({ length: 10 }, (_, i) => 10 ** -(i + 3)); // 1e-3 … 1e-12
 
@@ -88,9 +96,9 @@ function hermiteVariation(p0: number, r0: number, p1: number, r1: number): numbe
 describe('reference integrator (test oracle)', () => {
   it('agrees with the analytic lengths to 2e-16 relative, and GL-30 with 50 levels agrees with GL-20 with 46', () => {
     for (const [data, truth] of [
-      [PARABOLA, PARABOLA_LENGTH],
-      [PYTHAGOREAN, 2],
-      [SEMICUBICAL, SEMICUBICAL_LENGTH],
+      [PARABOLA_DATA, PARABOLA_LENGTH],
+      [PYTHAGOREAN, PH_CUBIC_LENGTH],
+      [SEMICUBICAL_DATA, SEMICUBICAL_LENGTH],
     ] as const) {
       assertClose(refSegment(data, 0), truth, { rel: 4e-16 }, 'reference');
     }
@@ -103,9 +111,9 @@ describe('reference integrator (test oracle)', () => {
 
 describe('analytic lengths, accuracy 1e-3 … 1e-12 (kurbo-style sweep: |computed − truth| ≤ accuracy)', () => {
   it.each([
-    ['(t, t²): ½√5 + ¼·ln(2 + √5)', PARABOLA, PARABOLA_LENGTH],
-    ['Pythagorean-hodograph cubic: exactly 2', PYTHAGOREAN, 2],
-    ['semicubical cusp ((t−½)², (t−½)³) at t = ½: 61/108', SEMICUBICAL, SEMICUBICAL_LENGTH],
+    ['(t, t²): ½√5 + ¼·ln(2 + √5)', PARABOLA_DATA, PARABOLA_LENGTH],
+    ['Pythagorean-hodograph cubic: exactly 2', PYTHAGOREAN, PH_CUBIC_LENGTH],
+    ['semicubical cusp ((t−½)², (t−½)³) at t = ½: 61/108', SEMICUBICAL_DATA, SEMICUBICAL_LENGTH],
   ] as const)('%s', (_name, data, truth) => {
     for (const a of ACCURACIES) {
       assertClose(splineLength(data, a), truth, { abs: a }, `splineLength at accuracy ${a}`);
@@ -116,11 +124,11 @@ describe('analytic lengths, accuracy 1e-3 … 1e-12 (kurbo-style sweep: |compute
 
   it('semicubical cusp: each half is 61/216, s(½) = 61/216 and the inverse at 61/216 lands on the cusp in length', () => {
     for (const a of ACCURACIES) {
-      assertClose(segmentLength(SEMICUBICAL, 0, 0, 0.5, a), 61 / 216, { abs: a }, `left half at ${a}`);
-      assertClose(segmentLength(SEMICUBICAL, 0, 0.5, 1, a), 61 / 216, { abs: a }, `right half at ${a}`);
-      assertClose(lengthAt(SEMICUBICAL, 0.5, a), 61 / 216, { abs: a }, `lengthAt(½) at ${a}`);
+      assertClose(segmentLength(SEMICUBICAL_DATA, 0, 0, 0.5, a), 61 / 216, { abs: a }, `left half at ${a}`);
+      assertClose(segmentLength(SEMICUBICAL_DATA, 0, 0.5, 1, a), 61 / 216, { abs: a }, `right half at ${a}`);
+      assertClose(lengthAt(SEMICUBICAL_DATA, 0.5, a), 61 / 216, { abs: a }, `lengthAt(½) at ${a}`);
       // The speed is 0 at the cusp: the contract is on s, |s(u) − s| ≤ a, and s(u) is analytic here.
-      const u = parameterAtLength(SEMICUBICAL, 61 / 216, a);
+      const u = parameterAtLength(SEMICUBICAL_DATA, 61 / 216, a);
       const x = u - 0.5;
       const s = 61 / 216 + (Math.sign(x) * ((4 + 9 * x * x) ** 1.5 - 8)) / 27;
       assertClose(s, 61 / 216, { abs: a }, `s(parameterAtLength(61/216)) at ${a}`);
@@ -509,20 +517,7 @@ describe('degenerate input', () => {
   });
 
   it('a cusp at a knot (zero tangent at an interior point): lengths, inverse and sampling stay within accuracy', () => {
-    const data = dataOf(
-      new HermiteSpline({
-        points: [
-          [0, 0],
-          [1, 1],
-          [2, 0],
-        ],
-        tangents: [
-          [1, 2],
-          [0, 0],
-          [1, -2],
-        ],
-      }),
-    );
+    const data = dataOf(knotCusp());
     const cum = refCumulative(data);
     for (const a of [1e-6, 1e-9, 1e-12]) {
       assertClose(splineLength(data, a), cum[2]!, { abs: a }, `length at ${a}`);
@@ -681,7 +676,7 @@ describe('degenerate input', () => {
 
 describe('memo and validation', () => {
   it('arcLengthTable is memoized per spline and accuracy', () => {
-    const data = PARABOLA;
+    const data = PARABOLA_DATA;
     expect(arcLengthTable(data, 1e-9)).toBe(arcLengthTable(data, 1e-9));
     expect(arcLengthTable(data, 1e-9)).not.toBe(arcLengthTable(data, 1e-10));
     expect(arcLengthTable(data).accuracy).toBe(DEFAULT_ACCURACY);
@@ -694,13 +689,13 @@ describe('memo and validation', () => {
     'accuracy = %s is a RangeError naming accuracy and the value',
     (a) => {
       for (const call of [
-        () => splineLength(PARABOLA, a),
-        () => lengthAt(PARABOLA, 0.5, a),
-        () => parameterAtLength(PARABOLA, 0.5, a),
-        () => pointAtLength(PARABOLA, 0.5, new Float64Array(2), a),
-        () => sampleByLength(PARABOLA, 3, new Float64Array(6), a),
-        () => segmentLength(PARABOLA, 0, 0, 1, a),
-        () => arcLengthTable(PARABOLA, a),
+        () => splineLength(PARABOLA_DATA, a),
+        () => lengthAt(PARABOLA_DATA, 0.5, a),
+        () => parameterAtLength(PARABOLA_DATA, 0.5, a),
+        () => pointAtLength(PARABOLA_DATA, 0.5, new Float64Array(2), a),
+        () => sampleByLength(PARABOLA_DATA, 3, new Float64Array(6), a),
+        () => segmentLength(PARABOLA_DATA, 0, 0, 1, a),
+        () => arcLengthTable(PARABOLA_DATA, a),
       ]) {
         expect(call).toThrow(RangeError);
         expect(call).toThrow(new RegExp(`accuracy must be a finite number.*got ${String(a)}`));
@@ -709,20 +704,26 @@ describe('memo and validation', () => {
   );
 
   it('a non-number accuracy is a TypeError; bad u, s, count, out, segment and t are named', () => {
-    expect(() => splineLength(PARABOLA, '1e-9' as unknown as number)).toThrow(TypeError);
-    expect(() => lengthAt(PARABOLA, Number.NaN)).toThrow(/u must be a finite number, got NaN/);
-    expect(() => parameterAtLength(PARABOLA, Number.POSITIVE_INFINITY)).toThrow(
+    expect(() => splineLength(PARABOLA_DATA, '1e-9' as unknown as number)).toThrow(TypeError);
+    expect(() => lengthAt(PARABOLA_DATA, Number.NaN)).toThrow(/u must be a finite number, got NaN/);
+    expect(() => parameterAtLength(PARABOLA_DATA, Number.POSITIVE_INFINITY)).toThrow(
       /s must be a finite number, got Infinity/,
     );
-    expect(() => sampleByLength(PARABOLA, 1, new Float64Array(2))).toThrow(/count must be an integer ≥ 2, got 1/);
-    expect(() => sampleByLength(PARABOLA, 2.5, new Float64Array(6))).toThrow(/count must be an integer ≥ 2, got 2.5/);
-    expect(() => sampleByLength(PARABOLA, 3, new Float64Array(5))).toThrow(/out must be a Float64Array of length ≥ 6/);
-    expect(() => sampleByLength(PARABOLA, 3, new Float64Array(6), 1e-9, new Float64Array(2))).toThrow(
+    expect(() => sampleByLength(PARABOLA_DATA, 1, new Float64Array(2))).toThrow(/count must be an integer ≥ 2, got 1/);
+    expect(() => sampleByLength(PARABOLA_DATA, 2.5, new Float64Array(6))).toThrow(
+      /count must be an integer ≥ 2, got 2.5/,
+    );
+    expect(() => sampleByLength(PARABOLA_DATA, 3, new Float64Array(5))).toThrow(
+      /out must be a Float64Array of length ≥ 6/,
+    );
+    expect(() => sampleByLength(PARABOLA_DATA, 3, new Float64Array(6), 1e-9, new Float64Array(2))).toThrow(
       /parameters must be/,
     );
-    expect(() => pointAtLength(PARABOLA, 0, new Float64Array(1))).toThrow(/out must be a Float64Array of length ≥ 2/);
-    expect(() => segmentLength(PARABOLA, 1, 0, 1)).toThrow(/segment must be an integer in \[0, 0\], got 1/);
-    expect(() => segmentLength(PARABOLA, 0, -0.1, 1)).toThrow(/t0 must be in \[0, 1\], got -0.1/);
-    expect(() => segmentLength(PARABOLA, 0, 0, 1.5)).toThrow(/t1 must be in \[0, 1\], got 1.5/);
+    expect(() => pointAtLength(PARABOLA_DATA, 0, new Float64Array(1))).toThrow(
+      /out must be a Float64Array of length ≥ 2/,
+    );
+    expect(() => segmentLength(PARABOLA_DATA, 1, 0, 1)).toThrow(/segment must be an integer in \[0, 0\], got 1/);
+    expect(() => segmentLength(PARABOLA_DATA, 0, -0.1, 1)).toThrow(/t0 must be in \[0, 1\], got -0.1/);
+    expect(() => segmentLength(PARABOLA_DATA, 0, 0, 1.5)).toThrow(/t1 must be in \[0, 1\], got 1.5/);
   });
 });

@@ -2,22 +2,13 @@ import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
 import { bounds, extrema, segmentBounds, segmentExtrema } from '../../src/measure/bounds.ts';
 import { dataOf } from '../../src/spline.ts';
+import { BEZIER_CUSP, PARABOLA, splineOf } from '../support/oracles.ts';
 import { type Rng, rng, withSeed } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
 
 /** Bézier (0,0), (1,1), (0,1), (1,0): y = 3t(1 − t) peaks at 0.75 at the cusp t = ½; x′ = 3(1 − 2t)² ≥ 0. */
-const cusp = () =>
-  new HermiteSpline({
-    points: [
-      [0, 0],
-      [1, 0],
-    ],
-    tangents: [
-      [3, 3],
-      [3, -3],
-    ],
-  });
+const cusp = () => splineOf(BEZIER_CUSP);
 
 function randomSpline(r: Rng, scale = 1): HermiteSpline {
   const d = r.int(1, 4);
@@ -33,20 +24,7 @@ function randomSpline(r: Rng, scale = 1): HermiteSpline {
 
 describe('bounds', () => {
   test('the parabola (t, t²) is bounded by [0, 1]² exactly', () => {
-    const b = bounds(
-      dataOf(
-        new HermiteSpline({
-          points: [
-            [0, 0],
-            [1, 1],
-          ],
-          tangents: [
-            [1, 0],
-            [1, 2],
-          ],
-        }),
-      ),
-    );
+    const b = bounds(dataOf(splineOf(PARABOLA)));
     expect([Array.from(b.min), Array.from(b.max)]).toEqual([
       [0, 0],
       [1, 1],
@@ -167,20 +145,7 @@ describe('extrema', () => {
   });
 
   test('the parabola (t, t²) has no interior stationary point (y′ = 0 only at the knot t = 0)', () => {
-    const e = extrema(
-      dataOf(
-        new HermiteSpline({
-          points: [
-            [0, 0],
-            [1, 1],
-          ],
-          tangents: [
-            [1, 0],
-            [1, 2],
-          ],
-        }),
-      ),
-    );
+    const e = extrema(dataOf(splineOf(PARABOLA)));
     expect(e.u.length).toBe(0);
     expect(e.axis.length).toBe(0);
   });

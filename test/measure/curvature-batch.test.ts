@@ -3,6 +3,7 @@ import { evaluate, type Location, locate, locateNear, type SplineData, sampleAt 
 import { HermiteSpline } from '../../src/index.ts';
 import { curvature, curvatures } from '../../src/measure/curvature.ts';
 import { dataOf } from '../../src/spline.ts';
+import { PARABOLA, splineOf } from '../support/oracles.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** Random points and tangents, some zero tangents (cusps at knots) and repeated points (zero-length segments). */
@@ -97,16 +98,7 @@ describe('curvatures', () => {
   });
 
   it('the parabola (t, t²): 2/(1 + 4t²)^{3/2}; the facade agrees and writes into `out`', () => {
-    const spline = new HermiteSpline({
-      points: [
-        [0, 0],
-        [1, 1],
-      ],
-      tangents: [
-        [1, 0],
-        [1, 2],
-      ],
-    });
+    const spline = splineOf(PARABOLA);
     const out = new Float64Array(4).fill(-1);
     expect(spline.curvatures([0, 0.5, 1], out)).toBe(out);
     expect(out[0]).toBe(2);

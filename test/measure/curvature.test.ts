@@ -3,6 +3,7 @@ import { HermiteSpline } from '../../src/index.ts';
 import { curvature, inflections, segmentCurvature } from '../../src/measure/curvature.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
+import { BEZIER_CUSP, PARABOLA, splineOf } from '../support/oracles.ts';
 import { rng, withSeed } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
@@ -12,7 +13,7 @@ const segment = (p0: number[], p1: number[], r0: number[], r1: number[]) =>
 
 describe('curvature', () => {
   test('the parabola (t, t²): κ(t) = 2/(1 + 4t²)^{3/2}, positive (it turns counter-clockwise)', () => {
-    const data = segment([0, 0], [1, 1], [1, 0], [1, 2]);
+    const data = dataOf(splineOf(PARABOLA));
     for (let j = 0; j <= 20; j++) {
       const t = j / 20;
       // A handful of roundings in P′, P″, the cross product and the norm: 8ε relative.
@@ -94,7 +95,7 @@ describe('curvature', () => {
     // A zero-length segment: P′ = P″ = P‴ = 0.
     expect(curvature(segment([2, 2], [2, 2], [0, 0], [0, 0]), 0.3)).toBe(0);
     // Bézier (0,0), (1,1), (0,1), (1,0) has P′(½) = 0 exactly, P″ = (0, −6), P‴ = (24, 0): a cusp.
-    const cusp = segment([0, 0], [1, 0], [3, 3], [3, -3]);
+    const cusp = dataOf(splineOf(BEZIER_CUSP));
     expect(curvature(cusp, 0.5)).toBe(Number.POSITIVE_INFINITY);
     // Beside the cusp |κ| is large and finite.
     const near = curvature(cusp, 0.5 + 1e-9);
@@ -122,7 +123,7 @@ describe('curvature', () => {
   });
 
   test('segmentCurvature agrees with curvature; a bad u is a RangeError naming u', () => {
-    const data = segment([0, 0], [1, 1], [1, 0], [1, 2]);
+    const data = dataOf(splineOf(PARABOLA));
     expect(segmentCurvature(data, 0, 0.25)).toBe(curvature(data, 0.25));
     expect(() => curvature(data, Number.NaN)).toThrow(/^u must be a finite number/);
   });
@@ -135,7 +136,7 @@ describe('inflections', () => {
   });
 
   test('convex and straight curves have none, also when straight at 1e7 with inexact coordinates', () => {
-    expect(inflections(segment([0, 0], [1, 1], [1, 0], [1, 2])).length).toBe(0); // parabola
+    expect(inflections(dataOf(splineOf(PARABOLA))).length).toBe(0);
     expect(inflections(segment([0, 0], [2, 1], [2, 1], [2, 1])).length).toBe(0); // straight
     expect(inflections(segment([3, 3], [3, 3], [0, 0], [0, 0])).length).toBe(0); // a point
     // Collinear points far from the origin: the quadratic is rounding noise, which must not count.
@@ -148,7 +149,7 @@ describe('inflections', () => {
 
   test('a cusp is not an inflection: the curvature touches zero (double root) without changing sign', () => {
     // Bézier (0,0), (1,1), (0,1), (1,0): (P′ × P″)/2 = 9(2t − 1)².
-    expect(inflections(segment([0, 0], [1, 0], [3, 3], [3, -3])).length).toBe(0);
+    expect(inflections(dataOf(splineOf(BEZIER_CUSP))).length).toBe(0);
   });
 
   test('the S-curve scaled to 1e7 and 1e-7 and translated by 1e7 still inflects at ½', () => {

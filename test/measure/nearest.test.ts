@@ -4,22 +4,13 @@ import { distance, nearest, nearestSegment } from '../../src/measure/nearest.ts'
 import { dataOf } from '../../src/spline.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { bruteForceNearest } from '../support/nearest-brute-force.ts';
+import { BEZIER_CUSP, PARABOLA, splineOf } from '../support/oracles.ts';
 import { type Rng, rng, withSeed } from '../support/rng.ts';
 
 const EPS = Number.EPSILON;
 
 /** The parabola (t, t²), exactly (STYLE.md item 14). */
-const parabola = () =>
-  new HermiteSpline({
-    points: [
-      [0, 0],
-      [1, 1],
-    ],
-    tangents: [
-      [1, 0],
-      [1, 2],
-    ],
-  });
+const parabola = () => splineOf(PARABOLA);
 
 /** Random spline: 2–12 points of dimension 1–4 in [−1, 1], random knots, open or closed, a few tangent rules. */
 function randomSpline(r: Rng): HermiteSpline {
@@ -123,16 +114,7 @@ describe('nearest on analytic curves', () => {
     // Bézier (0,0), (1,1), (0,1), (1,0) has a cusp at t = ½: P′(½ + τ) = (12τ², −6τ), so at τ = 2.5e-4 … 1e-2 the
     // speed is 1.5e-3 … 6e-2, against a scale of 16. There the expanded quintic alone was off by 6.6e-13 (40·S·ε);
     // the factored-form Newton polish brings it to the rounding floor.
-    const cusp = new HermiteSpline({
-      points: [
-        [0, 0],
-        [1, 0],
-      ],
-      tangents: [
-        [3, 3],
-        [3, -3],
-      ],
-    });
+    const cusp = splineOf(BEZIER_CUSP);
     const data = dataOf(cusp);
     // S = max_k Σ_j |c_jk| = 16 for x (0, 3, −6, 4) and 12 for y: the scale of one evaluation's rounding.
     for (let j = 1; j <= 40; j++) {
@@ -159,17 +141,7 @@ describe('nearest on analytic curves', () => {
   test('a cusp: the nearest point to (0.5, 0.9) of Bézier (0,0), (1,1), (0,1), (1,0) is its cusp (0.5, 0.75)', () => {
     // y(t) = 3t(1 − t) ≤ 0.75 with equality only at the cusp t = ½ (where P′ = 0), so the distance is exactly 0.15
     // up to rounding. Near a cusp D(t) is flat to second order, so t itself is only good to about √ε.
-    const cusp = new HermiteSpline({
-      points: [
-        [0, 0],
-        [1, 0],
-      ],
-      tangents: [
-        [3, 3],
-        [3, -3],
-      ],
-    });
-    const found = nearest(dataOf(cusp), [0.5, 0.9]);
+    const found = nearest(dataOf(splineOf(BEZIER_CUSP)), [0.5, 0.9]);
     assertClose(found.distance, 0.15, { abs: 4 * EPS }, 'distance');
     assertClose(found.t, 0.5, { abs: 1e-7 }, 't');
   });

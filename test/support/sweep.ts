@@ -1,28 +1,7 @@
-/** Shared oracles for the sweep tests: analytic helices, frame checks, mesh topology. */
+/** Shared oracles for the sweep tests: frame checks and mesh topology (the helix is in oracles.ts). */
 import { expect } from 'vitest';
-import { HermiteSpline } from '../../src/index.ts';
 import type { Frames } from '../../src/sweep/frames.ts';
 import type { Mesh } from '../../src/sweep/mesh.ts';
-
-/**
- * The helix H(t) = (a cos t, a sin t, b t), t ∈ [0, 2π·turns], as a clamped cubic Hermite spline through `perTurn`
- * samples per turn with the exact tangents H′(t) and knots t (so the spline parameter is the helix parameter).
- * Cubic Hermite interpolation errs by ≤ h⁴/384·max|H⁗| in position and ≤ h²/12·max|H⁗| in P″ (h = 2π/perTurn,
- * |H⁗| = a), the bounds the tests' tolerances are derived from.
- */
-export function helix(perTurn: number, turns: number, a = 1, b = 0.5): HermiteSpline {
-  const n = perTurn * turns;
-  const points: number[][] = [];
-  const tangents: number[][] = [];
-  const knots: number[] = [];
-  for (let i = 0; i <= n; i++) {
-    const t = (2 * Math.PI * i) / perTurn;
-    points.push([a * Math.cos(t), a * Math.sin(t), b * t]);
-    tangents.push([-a * Math.sin(t), a * Math.cos(t), b]);
-    knots.push(t);
-  }
-  return new HermiteSpline({ points, tangents, knots });
-}
 
 /** n parameters evenly spaced over [lo, hi], both included. */
 export function linspace(lo: number, hi: number, n: number): number[] {

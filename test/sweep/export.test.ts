@@ -5,17 +5,10 @@ import { parseGLB, toGLB } from '../../src/sweep/glb-mesh.ts';
 import type { Mesh } from '../../src/sweep/mesh.ts';
 import { formatFloat32, parseOBJ, toOBJ } from '../../src/sweep/obj.ts';
 import { sweep } from '../../src/sweep/sweep.ts';
+import { naturalCircle } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
-const circle = HermiteSpline.interpolate(
-  [
-    [0.3, 0],
-    [0, 0.3],
-    [-0.3, 0],
-    [0, -0.3],
-  ],
-  { method: 'natural', closed: true },
-);
+const circle = naturalCircle(0.3);
 const path = HermiteSpline.interpolate([
   [0, 0, 0],
   [0, 0, 2],

@@ -1,24 +1,11 @@
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
 import { extrude, lathe } from '../../src/sweep/extrude.ts';
+import { cornerSquare } from '../support/oracles.ts';
 import { expectClosedOriented, normalAgreement, weldByPosition } from '../support/sweep.ts';
 
 /** A closed square with zero tangents at its corners: four straight segments meeting at corners. */
-const square = new HermiteSpline({
-  points: [
-    [0, 0],
-    [1, 0],
-    [1, 1],
-    [0, 1],
-  ],
-  tangents: [
-    [0, 0],
-    [0, 0],
-    [0, 0],
-    [0, 0],
-  ],
-  closed: true,
-});
+const square = cornerSquare();
 
 describe('extrude and lathe', () => {
   test('extrude(square, 1) is a unit cube: 8 corners, sharp normals, closed', () => {

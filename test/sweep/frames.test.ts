@@ -5,8 +5,9 @@ import { dataOf } from '../../src/spline.ts';
 import { angleAbout, rotationMinimizingFrames } from '../../src/sweep/frames.ts';
 import { frenetFrames } from '../../src/sweep/frenet.ts';
 import { assertClose } from '../support/assert.ts';
+import { helix } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { cross, dot, helix, linspace, orthonormalityError, rotationVector } from '../support/sweep.ts';
+import { cross, dot, linspace, orthonormalityError, rotationVector } from '../support/sweep.ts';
 
 const at = (a: Float64Array, j: number) => a.subarray(3 * j, 3 * j + 3);
 const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>) => {

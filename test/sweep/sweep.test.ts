@@ -6,6 +6,7 @@ import { extrude, lathe } from '../../src/sweep/extrude.ts';
 import { rotationMinimizingFrames } from '../../src/sweep/frames.ts';
 import { sweep } from '../../src/sweep/sweep.ts';
 import { assertClose } from '../support/assert.ts';
+import { cornerSquare, naturalCircle } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 import {
   allFinite,
@@ -16,32 +17,9 @@ import {
   weldByPosition,
 } from '../support/sweep.ts';
 
-const circle = (r: number) =>
-  HermiteSpline.interpolate(
-    [
-      [r, 0],
-      [0, r],
-      [-r, 0],
-      [0, -r],
-    ],
-    { method: 'natural', closed: true },
-  );
+const circle = naturalCircle;
 /** A closed square with zero tangents at its corners: four straight segments meeting at corners. */
-const square = new HermiteSpline({
-  points: [
-    [0, 0],
-    [1, 0],
-    [1, 1],
-    [0, 1],
-  ],
-  tangents: [
-    [0, 0],
-    [0, 0],
-    [0, 0],
-    [0, 0],
-  ],
-  closed: true,
-});
+const square = cornerSquare();
 const path = HermiteSpline.interpolate([
   [0, 0, 0],
   [0, 0, 2],
