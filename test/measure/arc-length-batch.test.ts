@@ -6,32 +6,20 @@ import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
 import { knotCusp, SEMICUBICAL, splineOf } from '../support/oracles.ts';
+import { degenerateSpline } from '../support/random-splines.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** The reference s(u): `lengthAt` at 1e-14 (itself checked against an independent quadrature in arc-length.test.ts). */
 const REF = 1e-14;
 
 /** Random points and tangents; some points repeated with zero tangents (zero-length segments), some tangents zero. */
-function randomSpline(r: Rng, dimension: number, closed: boolean, degenerate: boolean): SplineData {
-  const n = r.int(2, 12);
-  const points: number[][] = [];
-  const tangents: number[][] = [];
-  const zero = Array.from({ length: dimension }, () => 0);
-  for (let i = 0; i < n; i++) {
-    const p = Array.from({ length: dimension }, () => r.uniform(-1, 1));
-    const cusp = degenerate && r.next() < 0.25; // a zero tangent at a knot: a cusp (or a pause) there
-    points.push(p);
-    tangents.push(cusp ? zero : Array.from({ length: dimension }, () => r.uniform(-3, 3)));
-    if (degenerate && r.next() < 0.2) {
-      points.push(p.slice()); // the same point again, zero tangents: a zero-length segment
-      tangents[tangents.length - 1] = zero;
-      tangents.push(zero);
-    }
-  }
-  const knots = [0];
-  for (let i = 1; i < points.length + (closed ? 1 : 0); i++) knots.push(knots[i - 1]! + r.uniform(0.3, 2));
-  return dataOf(new HermiteSpline({ points, tangents, knots, closed }));
-}
+const randomSpline = (r: Rng, dimension: number, closed: boolean, degenerate: boolean): SplineData =>
+  degenerateSpline(r, dimension, closed, {
+    count: [2, 12],
+    zeroTangent: degenerate ? 0.25 : 0,
+    repeat: degenerate ? 0.2 : 0,
+    spacing: [0.3, 2],
+  });
 
 function randomTargets(r: Rng, data: SplineData, accuracy: number): number[] {
   const L = splineLength(data, accuracy);

@@ -1,51 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import { evaluate, type Location, locate, locateNear, type SplineData, sampleAt } from '../../src/core/spline-data.ts';
+import type { SplineData } from '../../src/core/spline-data.ts';
 import { HermiteSpline } from '../../src/index.ts';
 import { curvature, curvatures } from '../../src/measure/curvature.ts';
 import { dataOf } from '../../src/spline.ts';
 import { PARABOLA, splineOf } from '../support/oracles.ts';
+import { CURVATURE_SPLINES, degenerateSpline, shuffled, sortedParameters } from '../support/random-splines.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** Random points and tangents, some zero tangents (cusps at knots) and repeated points (zero-length segments). */
-function randomSpline(r: Rng, dimension: number, closed: boolean): SplineData {
-  const n = r.int(2, 15);
-  const points: number[][] = [];
-  const tangents: number[][] = [];
-  const zero = Array.from({ length: dimension }, () => 0);
-  for (let i = 0; i < n; i++) {
-    const p = Array.from({ length: dimension }, () => r.uniform(-1, 1));
-    points.push(p);
-    tangents.push(r.next() < 0.2 ? zero : Array.from({ length: dimension }, () => r.uniform(-3, 3)));
-    if (r.next() < 0.15) {
-      points.push(p.slice());
-      tangents[tangents.length - 1] = zero;
-      tangents.push(zero);
-    }
-  }
-  const knots = [0];
-  for (let i = 1; i < points.length + (closed ? 1 : 0); i++) knots.push(knots[i - 1]! + r.uniform(0.1, 2));
-  return dataOf(new HermiteSpline({ points, tangents, knots, closed }));
-}
-
-/** Parameters over and beyond the domain, every knot exactly, and a few repeats; sorted. */
-function sortedParameters(r: Rng, data: SplineData): number[] {
-  const { knots } = data;
-  const u0 = knots[0]!;
-  const uN = knots[knots.length - 1]!;
-  const us = Array.from(knots);
-  for (let j = 0; j < 60; j++) us.push(u0 + r.uniform(-0.3, 1.3) * (uN - u0));
-  us.push(u0 - 5 * (uN - u0), uN + 7.5 * (uN - u0), knots[1]!, knots[1]!);
-  return us.sort((a, b) => a - b);
-}
-
-function shuffled(r: Rng, us: readonly number[]): number[] {
-  const a = us.slice();
-  for (let i = a.length - 1; i > 0; i--) {
-    const j = r.int(0, i);
-    [a[i], a[j]] = [a[j]!, a[i]!];
-  }
-  return a;
-}
+const randomSpline = (r: Rng, dimension: number, closed: boolean): SplineData =>
+  degenerateSpline(r, dimension, closed, CURVATURE_SPLINES);
 
 function expectBitIdentical(data: SplineData, us: readonly number[], what: string): void {
   const batch = curvatures(data, us);
@@ -125,36 +89,5 @@ describe('curvatures', () => {
     expect(() => spline.curvatures(3 as unknown as number[])).toThrow(/us/);
     expect(() => spline.curvatures([0, 1], new Float64Array(1))).toThrow(/out/);
     expect(Array.from(out)).toEqual([9, 9, 9]);
-  });
-});
-
-describe('locateNear', () => {
-  it('gives locate’s segment and t bit for bit, from any hint (valid or not)', () => {
-    const r = rng(SEED ^ 0x51ed);
-    withSeed(SEED, () => {
-      for (let trial = 0; trial < 40; trial++) {
-        const data = randomSpline(r, 2, trial % 2 === 1);
-        const last = data.knots.length - 1;
-        const us = sortedParameters(r, data);
-        const near: Location = { segment: 0, t: 0 };
-        for (const u of shuffled(r, us).concat(us)) {
-          const want = locate(data, u);
-          for (const hint of [near.segment, 0, last - 1, r.int(-2, last + 2), Number.NaN]) {
-            const got = locateNear(data, u, hint, { segment: -1, t: Number.NaN });
-            expect(got.segment, `u ${u} hint ${hint}`).toBe(want.segment);
-            expect(Object.is(got.t, want.t), `t at u ${u} hint ${hint}`).toBe(true);
-          }
-          locateNear(data, u, near.segment, near);
-        }
-        // sampleAt, hinted now, still gives evaluate's values exactly.
-        for (const order of [0, 1, 2]) {
-          const flat = sampleAt(data, us, order, new Float64Array(2 * us.length));
-          for (let j = 0; j < us.length; j++) {
-            const p = evaluate(data, us[j]!, order, new Float64Array(2));
-            expect([flat[2 * j], flat[2 * j + 1]], `sampleAt order ${order} at ${us[j]}`).toEqual([p[0], p[1]]);
-          }
-        }
-      }
-    });
   });
 });
