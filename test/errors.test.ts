@@ -1,6 +1,7 @@
 // DESIGN.md §5: every bad input gets a TypeError or RangeError naming the argument, the index and the value.
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../src/index.ts';
+import { thrown } from './support/assert.ts';
 
 const P = [
   [0, 0],
@@ -16,12 +17,7 @@ const T = [
 ];
 
 function expectError(f: () => unknown, type: typeof TypeError | typeof RangeError, message: RegExp): void {
-  let error: unknown;
-  try {
-    f();
-  } catch (e) {
-    error = e;
-  }
+  const error = thrown(f);
   expect(error, 'expected a throw').toBeInstanceOf(type);
   expect((error as Error).message).toMatch(message);
 }

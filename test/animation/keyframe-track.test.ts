@@ -7,6 +7,16 @@ import { rng, withSeed } from '../support/rng.ts';
 
 const seed = 0x7a11;
 
+/** A 2-D track from (0, 0) to (1, 1): valueScalar is for 1-D tracks only. */
+const planarTrack = () =>
+  new KeyframeTrack({
+    times: [0, 1],
+    values: [
+      [0, 0],
+      [1, 1],
+    ],
+  });
+
 describe('KeyframeTrack basics', () => {
   test('every key reads back its own value exactly, for every interpolation and tangent mode', () =>
     withSeed(seed, () => {
@@ -134,15 +144,7 @@ describe('KeyframeTrack basics', () => {
       expect(() => one.value(0.5, [0] as unknown as Float64Array)).toThrow(TypeError);
       expect(() => one.value('0.5' as unknown as number, new Float64Array(1))).toThrow(TypeError);
       expect(() => one.valueScalar('0.5' as unknown as number)).toThrow(TypeError);
-      expect(() =>
-        new KeyframeTrack({
-          times: [0, 1],
-          values: [
-            [0, 0],
-            [1, 1],
-          ],
-        }).valueScalar(0.5),
-      ).toThrow(RangeError);
+      expect(() => planarTrack().valueScalar(0.5)).toThrow(RangeError);
     }));
 
   test('sample() equals value() bit for bit and includes both ends; valueScalar equals value()[0]', () => {
@@ -307,14 +309,6 @@ describe('KeyframeTrack input errors (DESIGN.md §5)', () => {
     expect(() => t.value(0, new Float32Array(1) as never)).toThrow(/out must be a Float64Array/);
     expect(() => t.sample(0, 1, 0)).toThrow(/count must be an integer ≥ 1, got 0/);
     expect(() => t.keyValue(3)).toThrow(/i must be an integer key index in \[0, 2\], got 3/);
-    expect(() =>
-      new KeyframeTrack({
-        times: [0, 1],
-        values: [
-          [0, 0],
-          [1, 1],
-        ],
-      }).valueScalar(0),
-    ).toThrow(/1-D track/);
+    expect(() => planarTrack().valueScalar(0)).toThrow(/1-D track/);
   });
 });

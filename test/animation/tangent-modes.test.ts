@@ -28,6 +28,19 @@ function keys(k: { n: number; seed: number; monotone: string }) {
   return { times, values };
 }
 
+/** The keys of `k` as a track with one tangent mode and k's wraps before and after. */
+function wrappedTrack(
+  k: { n: number; seed: number; monotone: string; before: WrapMode; after: WrapMode },
+  tangentMode: TangentMode,
+) {
+  const { times, values } = keys(k);
+  return {
+    times,
+    values,
+    t: new KeyframeTrack({ times, values, tangentMode, wrap: { before: k.before, after: k.after } }),
+  };
+}
+
 /** The largest excursion of segment i outside [min, max] of its key values, by dense sampling (400 points). */
 function overshoot(t: KeyframeTrack, times: number[], values: number[], i: number): number {
   const lo = Math.min(values[i]!, values[i + 1]!);
@@ -48,13 +61,7 @@ describe("tangentMode 'auto-clamped'", () => {
   test('never overshoots: every segment stays between its two key values (random monotone and non-monotone data)', () => {
     fc.assert(
       fc.property(keysArb, (k) => {
-        const { times, values } = keys(k);
-        const t = new KeyframeTrack({
-          times,
-          values,
-          tangentMode: 'auto-clamped',
-          wrap: { before: k.before, after: k.after },
-        });
+        const { times, values, t } = wrappedTrack(k, 'auto-clamped');
         for (let i = 0; i + 1 < k.n; i++)
           expect(overshoot(t, times, values, i)).toBeLessThanOrEqual(OVERSHOOT_TOLERANCE);
       }),
@@ -153,13 +160,7 @@ describe("tangentMode 'smooth' is C2", () => {
   test('one-sided second derivatives agree at every interior key, for every wrap', () => {
     fc.assert(
       fc.property(keysArb, (k) => {
-        const { times, values } = keys(k);
-        const t = new KeyframeTrack({
-          times,
-          values,
-          tangentMode: 'smooth',
-          wrap: { before: k.before, after: k.after },
-        });
+        const { times, t } = wrappedTrack(k, 'smooth');
         for (let i = 1; i + 1 < k.n; i++) checkC2(t, times, i, 'smooth');
       }),
       fcParams(200),

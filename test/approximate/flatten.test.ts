@@ -2,7 +2,7 @@ import { describe, expect, test } from 'vitest';
 import { flatten, MAX_FLATTEN_POINTS } from '../../src/approximate/flatten.ts';
 import type { PolylineSink } from '../../src/core/path-sink.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
-import { bezierCircle } from '../support/oracles.ts';
+import { bezierCircle, STRAIGHT_3D, splineOf } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 /** A sink that records the polyline and the calls. */
@@ -369,16 +369,7 @@ describe('flatten errors', () => {
     expect(() => flatten(dataOf(line), '1' as unknown as number, recorder().sink)).toThrow(TypeError);
   });
   test('3-D and 1-D splines are a RangeError naming the dimension', () => {
-    const s3 = new HermiteSpline({
-      points: [
-        [0, 0, 0],
-        [1, 1, 1],
-      ],
-      tangents: [
-        [1, 1, 1],
-        [1, 1, 1],
-      ],
-    });
+    const s3 = splineOf(STRAIGHT_3D);
     expect(() => flatten(dataOf(s3), 0.1, recorder().sink)).toThrow(/dimension 3/);
     const s1 = new HermiteSpline({ points: [[0], [1]], tangents: [[1], [1]] });
     expect(() => flatten(dataOf(s1), 0.1, recorder().sink)).toThrow(/dimension 1/);

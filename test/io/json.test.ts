@@ -22,6 +22,7 @@ import {
   JSON_LIMITS,
 } from '../../src/io/json-read.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { thrown } from '../support/assert.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** A coordinate of varied magnitude: plain, integer, tiny, subnormal, large. */
@@ -75,12 +76,7 @@ type ErrorClass = typeof HermiteJSONTypeError | typeof HermiteJSONRangeError | t
 
 /** Runs `f` and checks the error's class, its `path` and its message. */
 function expectJSONError(f: () => unknown, type: ErrorClass, path: string, message: RegExp): void {
-  let error: unknown;
-  try {
-    f();
-  } catch (e) {
-    error = e;
-  }
+  const error = thrown(f);
   expect(error, 'expected a throw').toBeInstanceOf(type);
   expect((error as { path: string }).path).toBe(path);
   expect((error as Error).message).toMatch(message);
@@ -569,12 +565,7 @@ describe('spline validation errors name the JSON path', () => {
 describe('JSON text', () => {
   test('malformed text is a HermiteJSONSyntaxError with the position', () => {
     for (const f of [splineFromJSON, parseDocument, splineOptionsFromJSON]) {
-      let error: unknown;
-      try {
-        f('{"format": "hermite", ]');
-      } catch (e) {
-        error = e;
-      }
+      const error = thrown(() => f('{"format": "hermite", ]'));
       expect(error).toBeInstanceOf(HermiteJSONSyntaxError);
       expect((error as HermiteJSONSyntaxError).position).toBe(22);
       expect((error as Error).message).toMatch(/^(spline|document): the input is not valid JSON: /);

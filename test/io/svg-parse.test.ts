@@ -3,6 +3,7 @@ import { arcCubicError, arcPieceCount, endpointToCenter } from '../../src/io/svg
 import { MAX_SVG_COORDINATE, MAX_SVG_PATH_LENGTH, MAX_SVG_SEGMENTS } from '../../src/io/svg-parse.ts';
 import { toSVGPath } from '../../src/io/svg-write.ts';
 import { dataOf, fromSVGPath, type HermiteSpline } from '../../src/spline.ts';
+import { thrown } from '../support/assert.ts';
 import { QUARTER_ARC_HANDLE } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
@@ -42,12 +43,7 @@ function line(x0: number, y0: number, x1: number, y1: number): number[] {
 }
 
 function expectThrow(d: string, type: typeof SyntaxError | typeof RangeError | typeof TypeError, message: RegExp) {
-  let error: unknown;
-  try {
-    fromSVGPath(d);
-  } catch (e) {
-    error = e;
-  }
+  const error = thrown(() => fromSVGPath(d));
   expect(error, `${JSON.stringify(d)} should throw`).toBeInstanceOf(type);
   expect((error as Error).message).toMatch(message);
 }

@@ -2,6 +2,7 @@ import { describe, expect, test } from 'vitest';
 import { drawTo, type PathSink } from '../../src/core/path-sink.ts';
 import { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, toSVGPath } from '../../src/io/svg-write.ts';
 import { dataOf, fromSVGPath, HermiteSpline } from '../../src/spline.ts';
+import { STRAIGHT_3D, splineOf } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 // Compile-time checks: a canvas context and a Path2D are PathSinks (tsc fails here if the protocol drifts).
@@ -205,16 +206,7 @@ describe('drawTo(data, sink)', () => {
   });
 
   test('a non-planar spline is a RangeError naming the dimension', () => {
-    const s3 = new HermiteSpline({
-      points: [
-        [0, 0, 0],
-        [1, 1, 1],
-      ],
-      tangents: [
-        [1, 1, 1],
-        [1, 1, 1],
-      ],
-    });
+    const s3 = splineOf(STRAIGHT_3D);
     expect(() => drawTo(dataOf(s3), recorder().sink)).toThrow(RangeError);
     expect(() => drawTo(dataOf(s3), recorder().sink)).toThrow(/dimension 3/);
     expect(() => toSVGPath(dataOf(s3))).toThrow(/dimension 3/);

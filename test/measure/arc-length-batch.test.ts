@@ -5,7 +5,7 @@ import { arcLengthTable, lengthAt, parameterAtLength, splineLength } from '../..
 import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
-import { knotCusp, SEMICUBICAL, splineOf } from '../support/oracles.ts';
+import { knotCusp, repeatedPoint, SEMICUBICAL, splineOf } from '../support/oracles.ts';
 import { degenerateSpline } from '../support/random-splines.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
@@ -127,20 +127,7 @@ describe('parametersAtLengths', () => {
   });
 
   it('a zero-length spline: s ≤ 0 gives u_0 (checked first, as parameterAtLength), s > 0 = L gives u_N', () => {
-    const data = dataOf(
-      new HermiteSpline({
-        points: [
-          [2, 3],
-          [2, 3],
-          [2, 3],
-        ],
-        tangents: [
-          [0, 0],
-          [0, 0],
-          [0, 0],
-        ],
-      }),
-    );
+    const data = dataOf(repeatedPoint());
     const lengths = [-1, 0, 0, 5];
     expect(Array.from(parametersAtLengths(data, lengths))).toEqual([0, 0, 0, 2]);
     expect(Array.from(parametersAtLengths(data, lengths))).toEqual(lengths.map((s) => parameterAtLength(data, s)));

@@ -22,6 +22,7 @@ import {
   PARABOLA_LENGTH,
   PH_CUBIC,
   PH_CUBIC_LENGTH,
+  repeatedPoint,
   SEMICUBICAL,
   SEMICUBICAL_LENGTH,
   splineOf,
@@ -492,20 +493,7 @@ describe('degenerate input', () => {
   });
 
   it('a spline of one repeated point has length 0; the inverse clamps to u_0 / u_N; samples are the point', () => {
-    const data = dataOf(
-      new HermiteSpline({
-        points: [
-          [2, 3],
-          [2, 3],
-          [2, 3],
-        ],
-        tangents: [
-          [0, 0],
-          [0, 0],
-          [0, 0],
-        ],
-      }),
-    );
+    const data = dataOf(repeatedPoint());
     expect(splineLength(data)).toBe(0);
     expect(lengthAt(data, 1.3)).toBe(0);
     expect(parameterAtLength(data, 0)).toBe(0);

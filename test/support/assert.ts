@@ -37,6 +37,16 @@ export function assertVectorClose(
   for (let i = 0; i < expected.length; i++) assertClose(actual[i]!, expected[i]!, tol, `${what}[${i}]`);
 }
 
+/** What `f` throws, or undefined when it returns (for checking an error's class, message and fields at once). */
+export function thrown(f: () => unknown): unknown {
+  try {
+    f();
+  } catch (error) {
+    return error;
+  }
+  return undefined;
+}
+
 /** Largest componentwise |a − b|. */
 export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let m = 0;

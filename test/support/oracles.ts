@@ -47,6 +47,9 @@ export const PH_CUBIC_LENGTH = 2;
  */
 export const BEZIER_CUSP: SegmentCurve = { p0: [0, 0], p1: [1, 0], r0: [3, 3], r1: [3, -3] };
 
+/** The straight segment (0, 0, 0) → (1, 1, 1) at uniform speed: the simplest 3-D curve (for dimension checks). */
+export const STRAIGHT_3D: SegmentCurve = { p0: [0, 0, 0], p1: [1, 1, 1], r0: [1, 1, 1], r1: [1, 1, 1] };
+
 /** The semicubical parabola ((t − ½)², (t − ½)³) on [0, 1]: zero speed (a cusp) at t = ½, length {@link SEMICUBICAL_LENGTH}. */
 export const SEMICUBICAL: SegmentCurve = { p0: [0.25, -0.125], p1: [0.25, 0.125], r0: [-1, 0.75], r1: [1, 0.75] };
 
@@ -65,6 +68,22 @@ export function knotCusp(): HermiteSpline {
       [1, 2],
       [0, 0],
       [1, -2],
+    ],
+  });
+}
+
+/** Three copies of the point (2, 3) with zero tangents on knots 0, 1, 2: a spline of length 0 everywhere. */
+export function repeatedPoint(): HermiteSpline {
+  return new HermiteSpline({
+    points: [
+      [2, 3],
+      [2, 3],
+      [2, 3],
+    ],
+    tangents: [
+      [0, 0],
+      [0, 0],
+      [0, 0],
     ],
   });
 }

@@ -3,12 +3,14 @@
  * derivative of an end segment, and fast-check arbitraries for random problems.
  */
 import fc from 'fast-check';
+import { expect } from 'vitest';
 import { cardinalTangents } from '../../src/tangents/cardinal.ts';
 import { catmullRomTangents } from '../../src/tangents/catmull-rom.ts';
 import { finiteDifferenceTangents } from '../../src/tangents/finite-difference.ts';
 import { kochanekBartelsTangents } from '../../src/tangents/kochanek-bartels.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
-import type { Rng } from './rng.ts';
+import { assertClose, assertVectorClose } from './assert.ts';
+import { type Rng, rng, withSeed } from './rng.ts';
 
 /** Builds a problem from nested points. Knots default to 0, 1, 2, … (n + 1 of them when closed). */
 export function makeProblem(
@@ -186,4 +188,85 @@ export function segmentSecondDerivative(p: TangentProblem, tg: Tangents, i: numb
   const [p0, p1] = [points[i * d + k]!, points[(i + 1) * d + k]!];
   const [r0, r1] = [h * tg.outTangents[i * d + k]!, h * tg.inTangents[(i + 1) * d + k]!];
   return (atEnd ? 6 * p0 - 6 * p1 + 2 * r0 + 4 * r1 : -6 * p0 + 6 * p1 - 4 * r0 - 2 * r1) / (h * h);
+}
+
+/** A tangent rule under test as a function of the problem alone (its parameters bound). */
+export type RuleOf = (problem: TangentProblem) => Tangents;
+
+/**
+ * The end conditions of a rule with 'default', 'clamped' and 'natural' ends: on 50 random open planar problems of
+ * 3–9 points in [−10, 10]² with knot steps in `steps`, 'clamped' replaces the two end tangents by the given vectors
+ * and 'natural' ends have x″ = 0 (within `naturalTolerance`, the rounding of the x″ terms), while both leave every
+ * interior tangent of the default ends unchanged, bit for bit.
+ */
+export function checkEnds(rule: RuleOf, steps: readonly [number, number], naturalTolerance: number): void {
+  const r = rng();
+  for (let trial = 0; trial < 50; trial++) {
+    const n = r.int(3, 9);
+    const pts = r.points(n, 2, -10, 10);
+    const knots = randomKnots(r, n, steps[0], steps[1]);
+    const open = (ends: ResolvedEnds) => makeProblem(pts, knots, { ends, closed: false });
+    const base = rule(open({ kind: 'default' })).outTangents;
+    const start = Float64Array.of(0.5, -7);
+    const end = Float64Array.of(3, 0);
+    const tc = rule(open({ kind: 'clamped', start, end })).outTangents;
+    assertVectorClose(tc.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
+    assertVectorClose([...tc.subarray(0, 2), ...tc.subarray(2 * n - 2)], [...start, ...end], { abs: 0 }, 'clamped');
+    const nat = open({ kind: 'natural' });
+    const tn = rule(nat);
+    assertVectorClose(tn.outTangents.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
+    for (let k = 0; k < 2; k++) {
+      assertClose(segmentSecondDerivative(nat, tn, 0, k, false), 0, { abs: naturalTolerance }, `x″(u₀)[${k}]`);
+      assertClose(segmentSecondDerivative(nat, tn, n - 2, k, true), 0, { abs: naturalTolerance }, `x″(u_n−1)[${k}]`);
+    }
+  }
+}
+
+/** Tolerances of {@link equivarianceProperty}; `abs` is per unit of the problem's scale. */
+export interface EquivarianceTolerances {
+  readonly translated: { readonly abs: number; readonly rel: number };
+  readonly scaled: { readonly abs: number; readonly rel: number };
+  readonly knots: { readonly abs: number; readonly rel: number };
+}
+
+/**
+ * The property that a rule's tangents are finite at any scale (points in ±10^e, e ∈ [−7, 7], 2–12 points, 1–3-D, open
+ * or closed, knot steps in `steps`) and equivariant: translating the points leaves them, scaling the points by
+ * s ∈ [−5, 5] scales them by s, and knots u → a·u + b (a ∈ [0.1, 10]) divide them by a.
+ */
+export function equivarianceProperty(rule: RuleOf, steps: readonly [number, number], tol: EquivarianceTolerances) {
+  const arb = fc.record({ n: fc.integer({ min: 2, max: 12 }), d: fc.integer({ min: 1, max: 3 }), seed: fc.nat() });
+  return fc.property(arb, fc.boolean(), ({ n, d, seed }, closed) =>
+    withSeed(seed, () => {
+      const r = rng(seed);
+      const scale = 10 ** r.uniform(-7, 7);
+      const p = makeProblem(r.points(n, d, -scale, scale), randomKnots(r, closed ? n + 1 : n, steps[0], steps[1]), {
+        ends: { kind: 'default' },
+        closed,
+      });
+      const m = rule(p).outTangents;
+      expect(m.every(Number.isFinite)).toBe(true);
+      const shift = r.uniform(-10, 10) * scale;
+      const s = r.uniform(-5, 5);
+      const a = r.uniform(0.1, 10);
+      const b = r.uniform(-50, 50);
+      const within = (t: { abs: number; rel: number }) => ({ abs: t.abs * scale, rel: t.rel });
+      const moved = rule({ ...p, points: p.points.map((v) => v + shift) }).outTangents;
+      assertVectorClose(moved, m, within(tol.translated), 'translated');
+      const scaled = rule({ ...p, points: p.points.map((v) => v * s) }).outTangents;
+      assertVectorClose(
+        scaled,
+        m.map((v) => v * s),
+        within(tol.scaled),
+        'scaled',
+      );
+      const reknotted = rule({ ...p, knots: p.knots.map((u) => a * u + b) }).outTangents;
+      assertVectorClose(
+        reknotted,
+        m.map((v) => v / a),
+        within(tol.knots),
+        'knots',
+      );
+    }),
+  );
 }

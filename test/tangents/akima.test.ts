@@ -2,9 +2,9 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { akimaRule, akimaTangents, makimaRule } from '../../src/tangents/akima.ts';
 import type { ResolvedEnds } from '../../src/tangents/types.ts';
-import { assertClose, assertVectorClose } from '../support/assert.ts';
+import { assertVectorClose } from '../support/assert.ts';
 import { fcParams, rng, withSeed } from '../support/rng.ts';
-import { makeProblem, randomKnots, segmentSecondDerivative } from '../support/tangent-problem.ts';
+import { checkEnds, equivarianceProperty, makeProblem, randomKnots } from '../support/tangent-problem.ts';
 
 /** Knot spacings of the random problems: [0.2, 2). */
 const KNOT_STEP_MIN = 0.2;
@@ -162,65 +162,18 @@ describe.each(both)('%s: properties', (method, modified) => {
   });
 
   test("'clamped' replaces the end tangents only; 'natural' ends have x″ = 0", () => {
-    const r = rng();
-    for (let trial = 0; trial < 50; trial++) {
-      const n = r.int(3, 9);
-      const pts = r.points(n, 2, -10, 10);
-      const knots = randomKnots(r, n, KNOT_STEP_MIN, KNOT_STEP_MAX);
-      const base = akimaTangents(problem(pts, knots), modified).outTangents;
-      const start = Float64Array.of(0.5, -7);
-      const end = Float64Array.of(3, 0);
-      const tc = akimaTangents(problem(pts, knots, { kind: 'clamped', start, end }), modified).outTangents;
-      assertVectorClose(tc.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
-      assertVectorClose([...tc.subarray(0, 2), ...tc.subarray(2 * n - 2)], [...start, ...end], { abs: 0 }, 'ends');
-      const nat = problem(pts, knots, { kind: 'natural' });
-      const tn = akimaTangents(nat, modified);
-      assertVectorClose(tn.outTangents.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
-      for (let k = 0; k < 2; k++) {
-        // |x| ≤ 10, h ≥ 0.2: terms of x″ ≤ ~1e4, rounding ≤ ~1e-11; 1e-9 abs.
-        assertClose(segmentSecondDerivative(nat, tn, 0, k, false), 0, { abs: 1e-9 }, `x″(u₀)[${k}]`);
-        assertClose(segmentSecondDerivative(nat, tn, n - 2, k, true), 0, { abs: 1e-9 }, `x″(u_n−1)[${k}]`);
-      }
-    }
+    // |x| ≤ 10, h ≥ 0.2: terms of x″ ≤ ~1e4, rounding ≤ ~1e-11; 1e-9 abs.
+    checkEnds((p) => akimaTangents(p, modified), [KNOT_STEP_MIN, KNOT_STEP_MAX], 1e-9);
   });
 
   test('finite at any scale, and equivariant under translation, scaling (either sign) and u → a·u + b', () => {
     fc.assert(
-      fc.property(arb, fc.boolean(), ({ n, d, seed }, closed) =>
-        withSeed(seed, () => {
-          const r = rng(seed);
-          const scale = 10 ** r.uniform(-7, 7);
-          const p = problem(
-            r.points(n, d, -scale, scale),
-            randomKnots(r, closed ? n + 1 : n, KNOT_STEP_MIN, KNOT_STEP_MAX),
-            { kind: 'default' },
-            closed,
-          );
-          const m = akimaTangents(p, modified).outTangents;
-          expect(m.every(Number.isFinite)).toBe(true);
-          const shift = r.uniform(-10, 10) * scale;
-          const s = r.uniform(-5, 5);
-          const a = r.uniform(0.1, 10);
-          const b = r.uniform(-50, 50);
-          // Translation perturbs the chord slopes by rounding of the shifted values (~1e-15·11·scale/h).
-          const moved = akimaTangents({ ...p, points: p.points.map((v) => v + shift) }, modified).outTangents;
-          assertVectorClose(moved, m, { abs: 1e-12 * scale, rel: 1e-9 }, 'translated');
-          const scaled = akimaTangents({ ...p, points: p.points.map((v) => v * s) }, modified).outTangents;
-          assertVectorClose(
-            scaled,
-            m.map((v) => v * s),
-            { abs: 1e-14 * scale, rel: 1e-10 },
-            'scaled',
-          );
-          const reknotted = akimaTangents({ ...p, knots: p.knots.map((u) => a * u + b) }, modified).outTangents;
-          assertVectorClose(
-            reknotted,
-            m.map((v) => v / a),
-            { abs: 1e-12 * scale, rel: 1e-9 },
-            'knots',
-          );
-        }),
-      ),
+      equivarianceProperty((p) => akimaTangents(p, modified), [KNOT_STEP_MIN, KNOT_STEP_MAX], {
+        // Translation perturbs the chord slopes by rounding of the shifted values (~1e-15·11·scale/h).
+        translated: { abs: 1e-12, rel: 1e-9 },
+        scaled: { abs: 1e-14, rel: 1e-10 },
+        knots: { abs: 1e-12, rel: 1e-9 },
+      }),
       fcParams(),
     );
   });

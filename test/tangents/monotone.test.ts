@@ -4,7 +4,7 @@ import { monotoneRule, monotoneTangents } from '../../src/tangents/monotone.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
 import { fcParams, rng, withSeed } from '../support/rng.ts';
-import { makeProblem, randomKnots, segmentSecondDerivative } from '../support/tangent-problem.ts';
+import { checkEnds, equivarianceProperty, makeProblem, randomKnots } from '../support/tangent-problem.ts';
 
 /** Knot spacings of the random problems: [0.05, 5). */
 const KNOT_STEP_MIN = 0.05;
@@ -184,64 +184,17 @@ describe('monotoneTangents: properties', () => {
   });
 
   test("'natural' ends have x″ = 0 from the neighbour tangent; 'clamped' ends are given; interiors unchanged", () => {
-    const r = rng();
-    for (let trial = 0; trial < 50; trial++) {
-      const n = r.int(3, 9);
-      const pts = r.points(n, 2, -10, 10);
-      const knots = randomKnots(r, n, KNOT_STEP_MIN, KNOT_STEP_MAX);
-      const base = monotoneTangents(problem(pts, knots)).outTangents;
-      const nat = problem(pts, knots, { kind: 'natural' });
-      const tn = monotoneTangents(nat);
-      const start = Float64Array.of(0.5, -7);
-      const end = Float64Array.of(3, 0);
-      const tc = monotoneTangents(problem(pts, knots, { kind: 'clamped', start, end })).outTangents;
-      assertVectorClose(tn.outTangents.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
-      assertVectorClose(tc.subarray(2, 2 * n - 2), base.subarray(2, 2 * n - 2), { abs: 0 }, 'interior');
-      assertVectorClose([...tc.subarray(0, 2), ...tc.subarray(2 * n - 2)], [...start, ...end], { abs: 0 }, 'clamped');
-      for (let k = 0; k < 2; k++) {
-        // |x| ≤ 10 and h ≥ 0.05 keep the terms of x″ below ~1e5, so rounding is ≤ ~1e-10: 1e-8 abs.
-        assertClose(segmentSecondDerivative(nat, tn, 0, k, false), 0, { abs: 1e-8 }, `x″(u₀)[${k}]`);
-        assertClose(segmentSecondDerivative(nat, tn, n - 2, k, true), 0, { abs: 1e-8 }, `x″(u_n−1)[${k}]`);
-      }
-    }
+    // |x| ≤ 10 and h ≥ 0.05 keep the terms of x″ below ~1e5, so rounding is ≤ ~1e-10: 1e-8 abs.
+    checkEnds(monotoneTangents, [KNOT_STEP_MIN, KNOT_STEP_MAX], 1e-8);
   });
 
   test('finite at any scale, and equivariant under translation, scaling (either sign) and u → a·u + b', () => {
     fc.assert(
-      fc.property(arb, fc.boolean(), ({ n, d, seed }, closed) =>
-        withSeed(seed, () => {
-          const r = rng(seed);
-          const scale = 10 ** r.uniform(-7, 7);
-          const p = problem(
-            r.points(n, d, -scale, scale),
-            randomKnots(r, closed ? n + 1 : n, KNOT_STEP_MIN, KNOT_STEP_MAX),
-            { kind: 'default' },
-            closed,
-          );
-          const m = monotoneTangents(p).outTangents;
-          expect(m.every(Number.isFinite)).toBe(true);
-          const shift = r.uniform(-10, 10) * scale;
-          const s = r.uniform(-5, 5);
-          const a = r.uniform(0.1, 10);
-          const tol = { abs: 1e-12 * scale, rel: 1e-10 };
-          const moved = monotoneTangents({ ...p, points: p.points.map((v) => v + shift) }).outTangents;
-          assertVectorClose(moved, m, { abs: 1e-9 * scale, rel: 1e-9 }, 'translated');
-          assertVectorClose(
-            monotoneTangents({ ...p, points: p.points.map((v) => v * s) }).outTangents,
-            m.map((v) => v * s),
-            tol,
-            'scaled',
-          );
-          const b = r.uniform(-50, 50);
-          const knots = p.knots.map((u) => a * u + b);
-          assertVectorClose(
-            monotoneTangents({ ...p, knots }).outTangents,
-            m.map((v) => v / a),
-            tol,
-            'knots',
-          );
-        }),
-      ),
+      equivarianceProperty(monotoneTangents, [KNOT_STEP_MIN, KNOT_STEP_MAX], {
+        translated: { abs: 1e-9, rel: 1e-9 },
+        scaled: { abs: 1e-12, rel: 1e-10 },
+        knots: { abs: 1e-12, rel: 1e-10 },
+      }),
       fcParams(),
     );
   });
