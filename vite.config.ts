@@ -4,16 +4,15 @@ import { defineConfig } from 'vitest/config';
 const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
 
 /**
- * Timeouts. No test's verdict may depend on machine speed (issue 11: a fresh clone's `npm test` failed on a busy
- * 2-core machine when three tests ran past vitest's 5 s default). Every unit test's CPU time alone was measured on the
- * 2-core development machine (one worker, a setup file reading `process.cpuUsage()` around each test):
- * - `unit`: every test is below 1 s alone (the slowest, 0.9 s, are segmentToQuadratics' exact-bound property in
- *   test/core/segment.test.ts and locateNear in test/measure/curvature-batch.test.ts; all others ≤ 0.7 s). 30 s is
- *   a margin of ≥ 30×: a worker that gets a third of a core (two CPU-bound processes beside two vitest workers on
- *   2 cores) still passes with 10× to spare.
- * - `heavy` (`*.heavy.test.ts`, the stress and fuzz tests of 1–4 s alone; each file states its own time): 120 s, a
- *   margin of ≥ 30× over the slowest, the 25,000-pair arc-length stress test (4.0 s alone).
- * Hooks get the same limits (no unit or heavy hook does real work).
+ * Timeouts. No test's verdict may depend on machine speed: a fresh clone's `npm test` failed on a busy 2-core machine
+ * when three tests ran past vitest's 5 s default (issue 11). Each test's CPU time alone was measured on the 2-core
+ * development machine (one worker, `--no-file-parallelism`, `process.cpuUsage()` around every test; two runs):
+ * - `unit`: every test takes ≤ 1.1 s; the slowest are segmentToQuadratics' exact bound (test/core/segment.test.ts)
+ *   and locateNear (test/core/spline-data.test.ts) at 0.8–1.1 s, then 0.85 s and less. 30 s is a margin of ≥ 27×, so
+ *   a worker that gets a third of a core (two CPU-bound processes beside two vitest workers) passes with 9× to spare.
+ * - `heavy` (`*.heavy.test.ts`: the arc-length stress test, the JSON and SVG fuzzers, nearest on long splines; each
+ *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.2 s. 120 s is ≥ 28×.
+ * Hooks get the same limits (no unit or heavy hook does real work). `npm test` runs all three projects.
  */
 const UNIT_TIMEOUT = 30_000;
 const HEAVY_TIMEOUT = 120_000;
