@@ -16,6 +16,12 @@ const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
  */
 const UNIT_TIMEOUT = 30_000;
 const HEAVY_TIMEOUT = 120_000;
+/**
+ * The browser tests wait on Chromium and a preview server, so their time is wall time: the slowest e2e test (a 3-D
+ * sweep render in e2e/sweep3d.e2e.test.ts) took 15.5 s in a full `npm test` on the 2-core machine at load ≈ 11. 120 s
+ * per test (240 s for the hooks, which build the app and launch Chromium) leaves ≥ 7× on such a machine.
+ */
+const E2E_TIMEOUT = 120_000;
 
 // The editor app lives in editor/ and builds to dist-app/ so it never clobbers the library's dist/.
 // It imports the library as 'hermite', exactly as a user would.
@@ -57,8 +63,8 @@ export default defineConfig({
           root: here('.'),
           include: ['e2e/**/*.e2e.test.ts'],
           environment: 'node',
-          testTimeout: 60_000,
-          hookTimeout: 120_000,
+          testTimeout: E2E_TIMEOUT,
+          hookTimeout: 2 * E2E_TIMEOUT,
           fileParallelism: false,
         },
       },
