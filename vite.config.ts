@@ -3,6 +3,26 @@ import { defineConfig } from 'vitest/config';
 
 const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
 
+/**
+ * Timeouts. No test's verdict may depend on machine speed: a fresh clone's `npm test` failed on a busy 2-core machine
+ * when three tests ran past vitest's 5 s default (issue 11). Each test's CPU time alone was measured on the 2-core
+ * development machine (one worker, `--no-file-parallelism`, `process.cpuUsage()` around every test; two runs):
+ * - `unit`: every test takes ≤ 1.1 s; the slowest are segmentToQuadratics' exact bound (test/core/segment.test.ts)
+ *   and locateNear (test/core/spline-data.test.ts) at 0.8–1.1 s, then 0.85 s and less. 30 s is a margin of ≥ 27×, so
+ *   a worker that gets a third of a core (two CPU-bound processes beside two vitest workers) passes with 9× to spare.
+ * - `heavy` (`*.heavy.test.ts`: the arc-length stress test, the JSON and SVG fuzzers, nearest on long splines; each
+ *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.2 s. 120 s is ≥ 28×.
+ * Hooks get the same limits (no unit or heavy hook does real work). `npm test` runs all three projects.
+ */
+const UNIT_TIMEOUT = 30_000;
+const HEAVY_TIMEOUT = 120_000;
+/**
+ * The browser tests wait on Chromium and a preview server, so their time is wall time: the slowest e2e test (a 3-D
+ * sweep render in e2e/sweep3d.e2e.test.ts) took 15.5 s in a full `npm test` on the 2-core machine at load ≈ 11. 120 s
+ * per test (240 s for the hooks, which build the app and launch Chromium) leaves ≥ 7× on such a machine.
+ */
+const E2E_TIMEOUT = 120_000;
+
 // The editor app lives in editor/ and builds to dist-app/ so it never clobbers the library's dist/.
 // It imports the library as 'hermite', exactly as a user would.
 export default defineConfig({
@@ -15,7 +35,26 @@ export default defineConfig({
     projects: [
       {
         extends: true,
-        test: { name: 'unit', root: here('.'), include: ['test/**/*.test.ts'], environment: 'node' },
+        test: {
+          name: 'unit',
+          root: here('.'),
+          include: ['test/**/*.test.ts'],
+          exclude: ['test/**/*.heavy.test.ts'],
+          environment: 'node',
+          testTimeout: UNIT_TIMEOUT,
+          hookTimeout: UNIT_TIMEOUT,
+        },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'heavy',
+          root: here('.'),
+          include: ['test/**/*.heavy.test.ts'],
+          environment: 'node',
+          testTimeout: HEAVY_TIMEOUT,
+          hookTimeout: HEAVY_TIMEOUT,
+        },
       },
       {
         extends: true,
@@ -24,8 +63,8 @@ export default defineConfig({
           root: here('.'),
           include: ['e2e/**/*.e2e.test.ts'],
           environment: 'node',
-          testTimeout: 60_000,
-          hookTimeout: 120_000,
+          testTimeout: E2E_TIMEOUT,
+          hookTimeout: 2 * E2E_TIMEOUT,
           fileParallelism: false,
         },
       },

@@ -4,10 +4,10 @@ import { exportGLTF, type GLTFDocument } from '../../src/animation/gltf-export.t
 import { importGLTF } from '../../src/animation/gltf-import.ts';
 import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { HermiteJSONRangeError, HermiteJSONSyntaxError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
-import { expectJSONError } from '../io/expect-json-error.ts';
+import { gltfCubicSpline, randomTimes } from '../support/animation.ts';
 import { assertClose } from '../support/assert.ts';
+import { expectJSONError } from '../support/expect-json-error.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { gltfCubicSpline, randomTimes } from './helpers.ts';
 
 // biome-ignore lint/suspicious/noExplicitAny: the tests read and edit arbitrary glTF JSON.
 type Json = Record<string, any>;

@@ -4,9 +4,9 @@ import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
 import { MAX_TRACK_KEYS } from '../../src/animation/track-json.ts';
 import { TANGENT_MODES, type TangentMode, WRAP_MODES } from '../../src/animation/track-options.ts';
 import { HermiteJSONRangeError, HermiteJSONTypeError } from '../../src/io/json-read.ts';
-import { expectJSONError } from '../io/expect-json-error.ts';
+import { randomTimes } from '../support/animation.ts';
+import { expectJSONError } from '../support/expect-json-error.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { randomTimes } from './helpers.ts';
 
 const viaJSON = (t: KeyframeTrack) => KeyframeTrack.fromJSON(JSON.parse(JSON.stringify(t.toJSON())));
 

@@ -2,6 +2,7 @@ import { describe, expect, test } from 'vitest';
 import { flatten, MAX_FLATTEN_POINTS } from '../../src/approximate/flatten.ts';
 import type { PolylineSink } from '../../src/core/path-sink.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { bezierCircle, STRAIGHT_3D, splineOf } from '../support/oracles.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 /** A sink that records the polyline and the calls. */
@@ -211,26 +212,9 @@ describe('flatten(data, tolerance, sink): Hausdorff distance ≤ tolerance', () 
 });
 
 describe('flatten point counts', () => {
-  // A circle of radius r from 4 Hermite quarter arcs (k = 4/3·tan(π/8)): a polyline with vertices on a circle and
+  // A circle of radius r from 4 Bézier quarter arcs (handle 4/3·tan(π/8)): a polyline with vertices on a circle and
   // deviation ≤ tol needs ≥ π/acos(1 − tol/r) edges; the flattening should be within a few percent of that.
-  function circle(r: number): HermiteSpline {
-    const k = (4 / 3) * Math.tan(Math.PI / 8) * 3 * r; // R = 3·(B1 − B0)
-    return new HermiteSpline({
-      points: [
-        [r, 0],
-        [0, r],
-        [-r, 0],
-        [0, -r],
-      ],
-      tangents: [
-        [0, k],
-        [-k, 0],
-        [0, -k],
-        [k, 0],
-      ],
-      closed: true,
-    });
-  }
+  const circle = bezierCircle;
 
   test.each([1e-1, 1e-2, 1e-3, 1e-4])(
     'a circle of radius 100 at tolerance %s needs close to the optimal count',
@@ -385,16 +369,7 @@ describe('flatten errors', () => {
     expect(() => flatten(dataOf(line), '1' as unknown as number, recorder().sink)).toThrow(TypeError);
   });
   test('3-D and 1-D splines are a RangeError naming the dimension', () => {
-    const s3 = new HermiteSpline({
-      points: [
-        [0, 0, 0],
-        [1, 1, 1],
-      ],
-      tangents: [
-        [1, 1, 1],
-        [1, 1, 1],
-      ],
-    });
+    const s3 = splineOf(STRAIGHT_3D);
     expect(() => flatten(dataOf(s3), 0.1, recorder().sink)).toThrow(/dimension 3/);
     const s1 = new HermiteSpline({ points: [[0], [1]], tangents: [[1], [1]] });
     expect(() => flatten(dataOf(s1), 0.1, recorder().sink)).toThrow(/dimension 1/);

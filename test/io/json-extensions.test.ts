@@ -4,8 +4,8 @@ import { createDocument, documentToJSON, parseDocument } from '../../src/hermite
 import { HermiteJSONRangeError, HermiteJSONTypeError, JSON_LIMITS } from '../../src/io/json-read.ts';
 import type { JSONValue } from '../../src/io/json-value.ts';
 import { HermiteSpline } from '../../src/spline.ts';
+import { expectJSONError, type JSONErrorClass } from '../support/expect-json-error.ts';
 import { type Rng, rng, SEED } from '../support/rng.ts';
-import { expectJSONError, type JSONErrorClass } from './expect-json-error.ts';
 
 type ErrorClass = JSONErrorClass;
 

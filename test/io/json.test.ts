@@ -22,8 +22,9 @@ import {
   JSON_LIMITS,
 } from '../../src/io/json-read.ts';
 import { dataOf, HermiteSpline } from '../../src/spline.ts';
+import { thrown } from '../support/assert.ts';
+import { expectJSONError, type JSONErrorClass } from '../support/expect-json-error.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
-import { expectJSONError, type JSONErrorClass } from './expect-json-error.ts';
 
 /** A coordinate of varied magnitude: plain, integer, tiny, subnormal, large. */
 function value(r: Rng): number {
@@ -557,12 +558,7 @@ describe('spline validation errors name the JSON path', () => {
 describe('JSON text', () => {
   test('malformed text is a HermiteJSONSyntaxError with the position', () => {
     for (const f of [splineFromJSON, parseDocument, splineOptionsFromJSON]) {
-      let error: unknown;
-      try {
-        f('{"format": "hermite", ]');
-      } catch (e) {
-        error = e;
-      }
+      const error = thrown(() => f('{"format": "hermite", ]'));
       expect(error).toBeInstanceOf(HermiteJSONSyntaxError);
       expect((error as HermiteJSONSyntaxError).position).toBe(22);
       expect((error as Error).message).toMatch(/^(spline|document): the input is not valid JSON: /);

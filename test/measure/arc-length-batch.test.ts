@@ -5,32 +5,21 @@ import { arcLengthTable, lengthAt, parameterAtLength, splineLength } from '../..
 import { parametersAtLengths } from '../../src/measure/arc-length-batch.ts';
 import { dataOf } from '../../src/spline.ts';
 import { assertClose } from '../support/assert.ts';
+import { knotCusp, repeatedPoint, SEMICUBICAL, splineOf } from '../support/oracles.ts';
+import { degenerateSpline } from '../support/random-splines.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 /** The reference s(u): `lengthAt` at 1e-14 (itself checked against an independent quadrature in arc-length.test.ts). */
 const REF = 1e-14;
 
 /** Random points and tangents; some points repeated with zero tangents (zero-length segments), some tangents zero. */
-function randomSpline(r: Rng, dimension: number, closed: boolean, degenerate: boolean): SplineData {
-  const n = r.int(2, 12);
-  const points: number[][] = [];
-  const tangents: number[][] = [];
-  const zero = Array.from({ length: dimension }, () => 0);
-  for (let i = 0; i < n; i++) {
-    const p = Array.from({ length: dimension }, () => r.uniform(-1, 1));
-    const cusp = degenerate && r.next() < 0.25; // a zero tangent at a knot: a cusp (or a pause) there
-    points.push(p);
-    tangents.push(cusp ? zero : Array.from({ length: dimension }, () => r.uniform(-3, 3)));
-    if (degenerate && r.next() < 0.2) {
-      points.push(p.slice()); // the same point again, zero tangents: a zero-length segment
-      tangents[tangents.length - 1] = zero;
-      tangents.push(zero);
-    }
-  }
-  const knots = [0];
-  for (let i = 1; i < points.length + (closed ? 1 : 0); i++) knots.push(knots[i - 1]! + r.uniform(0.3, 2));
-  return dataOf(new HermiteSpline({ points, tangents, knots, closed }));
-}
+const randomSpline = (r: Rng, dimension: number, closed: boolean, degenerate: boolean): SplineData =>
+  degenerateSpline(r, dimension, closed, {
+    count: [2, 12],
+    zeroTangent: degenerate ? 0.25 : 0,
+    repeat: degenerate ? 0.2 : 0,
+    spacing: [0.3, 2],
+  });
 
 function randomTargets(r: Rng, data: SplineData, accuracy: number): number[] {
   const L = splineLength(data, accuracy);
@@ -112,34 +101,8 @@ describe('parametersAtLengths', () => {
   });
 
   it('the cusp at a knot and the semicubical cusp inside a segment', () => {
-    const knotCusp = dataOf(
-      new HermiteSpline({
-        points: [
-          [0, 0],
-          [1, 1],
-          [2, 0],
-        ],
-        tangents: [
-          [1, 2],
-          [0, 0],
-          [1, -2],
-        ],
-      }),
-    );
     // ((t − ½)², (t − ½)³) on [0, 1]: zero speed at t = ½.
-    const semicubical = dataOf(
-      new HermiteSpline({
-        points: [
-          [0.25, -0.125],
-          [0.25, 0.125],
-        ],
-        tangents: [
-          [-1, 0.75],
-          [1, 0.75],
-        ],
-      }),
-    );
-    for (const data of [knotCusp, semicubical]) {
+    for (const data of [dataOf(knotCusp()), dataOf(splineOf(SEMICUBICAL))]) {
       const L = splineLength(data, 1e-12);
       const targets = [0, 0.25, 0.5 - 1e-7, 0.5, 0.5, 0.5 + 1e-7, 0.75, 1].map((f) => f * L);
       for (const a of [1e-6, 1e-9, 1e-12]) checkAgainstSingle(data, targets, a, `cusp, accuracy ${a}`);
@@ -164,20 +127,7 @@ describe('parametersAtLengths', () => {
   });
 
   it('a zero-length spline: s ≤ 0 gives u_0 (checked first, as parameterAtLength), s > 0 = L gives u_N', () => {
-    const data = dataOf(
-      new HermiteSpline({
-        points: [
-          [2, 3],
-          [2, 3],
-          [2, 3],
-        ],
-        tangents: [
-          [0, 0],
-          [0, 0],
-          [0, 0],
-        ],
-      }),
-    );
+    const data = dataOf(repeatedPoint());
     const lengths = [-1, 0, 0, 5];
     expect(Array.from(parametersAtLengths(data, lengths))).toEqual([0, 0, 0, 2]);
     expect(Array.from(parametersAtLengths(data, lengths))).toEqual(lengths.map((s) => parameterAtLength(data, s)));

@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { TANGENT_RULES } from '../../src/tangents/index.ts';
 import { checkProblem, chords, eachInteriorKnot } from '../../src/tangents/kernel.ts';
 import { rng, SEED, withSeed } from '../support/rng.ts';
-import { makeProblem, withProblem } from './local-problem.ts';
+import { makeProblem, withProblem } from '../support/tangent-problem.ts';
 
 const RULES = Object.values(TANGENT_RULES);
 
