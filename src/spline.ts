@@ -6,7 +6,17 @@
  */
 
 import { flatten } from './approximate/flatten.ts';
-import { arrayLike, describe, finiteEntries, finiteNumber, oneOf, readVector } from './base/validate.ts';
+import { nextIndex } from './base/cyclic.ts';
+import {
+  arrayLike,
+  checkOrder,
+  describe,
+  finiteEntries,
+  finiteNumber,
+  oneOf,
+  outVector,
+  readVector,
+} from './base/validate.ts';
 import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './core/continuity.ts';
 import { drawTo, type PathSink, type PolylineSink } from './core/path-sink.ts';
 import {
@@ -55,21 +65,6 @@ export type TangentSide = 'in' | 'out' | 'both';
 
 /** Module-private key for wrapping validated data without copying or re-checking. */
 const DATA: unique symbol = Symbol('SplineData');
-
-function checkOrder(order: unknown): number {
-  if (typeof order !== 'number' || !Number.isInteger(order) || order < 0) {
-    throw new RangeError(`order must be an integer ≥ 0, got ${describe(order)}`);
-  }
-  return order;
-}
-
-function outVector(out: Float64Array | undefined, length: number, name = 'out'): Float64Array {
-  if (out === undefined) return new Float64Array(length);
-  if (!(out instanceof Float64Array) || out.length < length) {
-    throw new TypeError(`${name} must be a Float64Array of length ≥ ${length}, got ${describe(out)}`);
-  }
-  return out;
-}
 
 let readData: (spline: HermiteSpline) => SplineData;
 
@@ -256,7 +251,7 @@ export class HermiteSpline {
     }
     const { dimension: d, points, inTangents, outTangents, knots } = data;
     const o = outVector(out, 4 * d);
-    const next = i + 1 === data.count ? 0 : i + 1;
+    const next = nextIndex(i, data.count);
     const h = knots[i + 1]! - knots[i]!;
     for (let k = 0; k < d; k++) {
       const p0 = points[i * d + k]!;
@@ -280,7 +275,7 @@ export class HermiteSpline {
       throw new RangeError(`i must be an integer segment index in [0, ${segments - 1}], got ${describe(i)}`);
     }
     const { dimension: d, points, inTangents, outTangents, knots } = data;
-    const next = i + 1 === data.count ? 0 : i + 1;
+    const next = nextIndex(i, data.count);
     const h = knots[i + 1]! - knots[i]!;
     const scaled = (v: Float64Array, j: number) => Array.from(v.subarray(j * d, j * d + d), (x) => h * x);
     return new HermiteSegment({

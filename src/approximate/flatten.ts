@@ -18,6 +18,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { describe, finiteNumber } from '../base/validate.ts';
 import { checkPlanar, checkSink, type PolylineSink } from '../core/path-sink.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
@@ -112,7 +113,7 @@ export function flatten(data: SplineData, tolerance: number, sink: PolylineSink)
     const y1 = c[i + 5]!;
     const y2 = c[i + 6]!;
     const y3 = c[i + 7]!;
-    const next = s + 1 === data.count ? 0 : s + 1;
+    const next = nextIndex(s, data.count);
     const ex = p[2 * next]!;
     const ey = p[2 * next + 1]!;
     const closing = data.closed && s === segments - 1;

@@ -176,3 +176,49 @@ export function knownKeys(options: object, name: string, known: readonly string[
     }
   }
 }
+
+/**
+ * Checks a caller's output array: a `Float64Array` of at least `length` entries (longer is fine; only the first
+ * `length` are written). Use {@link outVector} where `out` is optional.
+ * @throws TypeError naming `name`, the length needed and the value, e.g.
+ *   `out must be a Float64Array of length ≥ 6, got a Float32Array`.
+ * @example
+ * ```ts
+ * checkOutVector(new Float64Array(4), 3); // the same array
+ * ```
+ */
+export function checkOutVector(out: unknown, length: number, name = 'out'): Float64Array {
+  if (!(out instanceof Float64Array) || out.length < length) {
+    throw new TypeError(`${name} must be a Float64Array of length ≥ ${length}, got ${describe(out)}`);
+  }
+  return out;
+}
+
+/**
+ * An optional output array: `out` checked by {@link checkOutVector}, or a new zeroed `Float64Array(length)` when it is
+ * `undefined`.
+ * @throws TypeError naming `name` as {@link checkOutVector}.
+ * @example
+ * ```ts
+ * outVector(undefined, 2); // Float64Array [0, 0]
+ * ```
+ */
+export function outVector(out: Float64Array | undefined, length: number, name = 'out'): Float64Array {
+  return out === undefined ? new Float64Array(length) : checkOutVector(out, length, name);
+}
+
+/**
+ * Checks a derivative order: an integer ≥ 0 (0 is the value itself; orders above a polynomial's degree give 0).
+ * @throws RangeError naming `name` and the value, for any other value (non-numbers too), e.g.
+ *   `order must be an integer ≥ 0, got 1.5`.
+ * @example
+ * ```ts
+ * checkOrder(2); // 2
+ * ```
+ */
+export function checkOrder(order: unknown, name = 'order'): number {
+  if (typeof order !== 'number' || !Number.isInteger(order) || order < 0) {
+    throw new RangeError(`${name} must be an integer ≥ 0, got ${describe(order)}`);
+  }
+  return order;
+}

@@ -3,6 +3,7 @@
  * DESIGN.md §3: G0 positions meet; G1 tangent directions agree; C1 tangents are equal; C2 second derivatives too.
  * @module
  */
+import { nextIndex, previousIndex } from '../base/cyclic.ts';
 import { evaluateSegment, type SplineData } from './spline-data.ts';
 
 /** A continuity class, strongest last: `'G0' < 'G1' < 'C1' < 'C2'`. */
@@ -54,7 +55,7 @@ export function classifyJoin(data: SplineData, i: number, tolerance = DEFAULT_CO
   let diff = 0;
   for (let k = 0; k < d; k++) diff += (inTangents[o + k]! - outTangents[o + k]!) ** 2;
   if (Math.sqrt(diff) <= tolerance * Math.max(a, b)) {
-    const left = i === 0 ? count - 1 : i - 1;
+    const left = previousIndex(i, count);
     const hl = knots[left + 1]! - knots[left]!;
     const hr = knots[i + 1]! - knots[i]!;
     const l = new Float64Array(d);
@@ -99,9 +100,9 @@ export function enforceJoin(
   } else if (kind === 'C1') {
     for (let k = 0; k < d; k++) inTangents[o + k] = outTangents[o + k]!;
   } else if (kind === 'C2') {
-    const prev = i === 0 ? count - 1 : i - 1;
-    const next = i === count - 1 ? 0 : i + 1;
-    const hl = knots[i === 0 ? count : i]! - knots[i === 0 ? count - 1 : i - 1]!;
+    const prev = previousIndex(i, count);
+    const next = nextIndex(i, count);
+    const hl = knots[prev + 1]! - knots[prev]!;
     const hr = knots[i + 1]! - knots[i]!;
     for (let k = 0; k < d; k++) {
       const dl = (points[o + k]! - points[prev * d + k]!) / hl;

@@ -8,6 +8,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { type SplineData, segmentCountOf } from './spline-data.ts';
 
 /**
@@ -97,7 +98,7 @@ export function drawTo(data: SplineData, sink: PathSink): void {
   const segments = segmentCountOf(data);
   sink.moveTo(p[0]!, p[1]!);
   for (let i = 0; i < segments; i++) {
-    const j = i + 1 === data.count ? 0 : i + 1;
+    const j = nextIndex(i, data.count);
     const h = knots[i + 1]! - knots[i]!;
     const x0 = p[2 * i]!;
     const y0 = p[2 * i + 1]!;

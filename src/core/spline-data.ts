@@ -8,6 +8,8 @@
  * (the rows of the Hermite matrix, eq. [5]). Those power coefficients are computed once per spline.
  * @module
  */
+import { nextIndex } from '../base/cyclic.ts';
+import { locateInterval } from '../math/search.ts';
 
 /** Flat, validated spline data. Every array is owned by the spline and never handed out. */
 export interface SplineData {
@@ -47,7 +49,7 @@ export function createSplineData(
   const segments = closed ? count : count - 1;
   const coefficients = new Float64Array(segments * dimension * 4);
   for (let s = 0; s < segments; s++) {
-    const next = s + 1 === count ? 0 : s + 1;
+    const next = nextIndex(s, count);
     const h = knots[s + 1]! - knots[s]!;
     for (let k = 0; k < dimension; k++) {
       const p0 = points[s * dimension + k]!;
@@ -73,15 +75,18 @@ export interface Location {
 }
 
 /**
- * Finds the interval of `u` in strictly increasing `knots` by binary search, O(log n). At an interior knot it returns
- * the interval that starts there; at the last knot the end of the last interval. Open (`closed` false): outside the
- * knots, the end intervals are extrapolated (t < 0 or t > 1); closed: u is wrapped into its period [u_0, u_N).
+ * Finds the interval of `u` in strictly increasing `knots` ({@link locateInterval}): at an interior knot the interval
+ * that starts there; at the last knot the end of the last interval. Open (`closed` false): outside the knots, the end
+ * intervals are extrapolated (t < 0 or t > 1); closed: u is wrapped into its period [u_0, u_N) first. `hint` (the
+ * previous call's segment, optional) only makes the search cheaper: O(1) when u lies in that segment or the next,
+ * O(log n) at worst; the result is the same with or without it.
  */
 export function locateInKnots(
   knots: Float64Array,
   closed: boolean,
   u: number,
   out: Location = { segment: 0, t: 0 },
+  hint = -1,
 ): Location {
   const last = knots.length - 1;
   const u0 = knots[0]!;
@@ -91,16 +96,7 @@ export function locateInKnots(
     u = u0 + ((((u - u0) % period) + period) % period);
     if (u >= uN) u = u0;
   }
-  let lo = 0;
-  if (u >= uN) lo = last - 1;
-  else if (u > u0) {
-    let hi = last;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >>> 1;
-      if (knots[mid]! <= u) lo = mid;
-      else hi = mid;
-    }
-  }
+  const lo = locateInterval(knots, u, hint);
   out.segment = lo;
   out.t = (u - knots[lo]!) / (knots[lo + 1]! - knots[lo]!);
   return out;
@@ -111,40 +107,14 @@ export function locate(data: SplineData, u: number, out: Location = { segment: 0
   return locateInKnots(data.knots, data.closed, u, out);
 }
 
-/** Knot intervals a hinted search steps through one by one before it falls back to binary search. */
-const NEAR_STEPS = 4;
-
 /**
- * {@link locate} with a hint: the same segment and bit-identical t (the unique interval with u_s ≤ u < u_{s+1}, the
- * same end and wrapping conventions, the same t = (u − u_s)/h_s), found by stepping forward from `hint` (the
- * previous call's segment) when u lies at or after its start, and by binary search otherwise. For non-decreasing u
- * this is O(1) amortized per call (O(count + segments) for a sorted batch); never worse than O(log n) + 4 steps.
+ * {@link locate} with a hint, `hint` the previous call's segment: the same segment and bit-identical t (the unique
+ * interval with u_s ≤ u < u_{s+1}, the same end and wrapping conventions, the same t = (u − u_s)/h_s). The hinted
+ * segment and its neighbour are checked first, then steps forward double ({@link locateInterval}), so for
+ * non-decreasing u the cost is O(1) amortized per call (O(count + segments) for a sorted batch); O(log n) at worst.
  */
 export function locateNear(data: SplineData, u: number, hint: number, out: Location): Location {
-  const { knots } = data;
-  const last = knots.length - 1;
-  const u0 = knots[0]!;
-  const uN = knots[last]!;
-  if (!(u > u0 && u < uN) || !(hint >= 0 && hint < last) || !(knots[hint]! <= u)) {
-    return locateInKnots(knots, data.closed, u, out);
-  }
-  let lo = hint;
-  for (let step = 0; knots[lo + 1]! <= u; step++) {
-    if (step === NEAR_STEPS) {
-      // Far ahead: binary search in (lo, last), keeping knots[lo] ≤ u < knots[hi].
-      let hi = last;
-      while (hi - lo > 1) {
-        const mid = (lo + hi) >>> 1;
-        if (knots[mid]! <= u) lo = mid;
-        else hi = mid;
-      }
-      break;
-    }
-    lo++;
-  }
-  out.segment = lo;
-  out.t = (u - knots[lo]!) / (knots[lo + 1]! - knots[lo]!);
-  return out;
+  return locateInKnots(data.knots, data.closed, u, out, hint);
 }
 
 /**
@@ -164,7 +134,7 @@ export function evaluateSegment(
   if (order === 0) {
     if (t === 1) {
       // The end of a segment is its end point exactly, not c0 + c1 + c2 + c3 rounded: a closed curve closes exactly.
-      const next = segment + 1 === data.count ? 0 : segment + 1;
+      const next = nextIndex(segment, data.count);
       for (let k = 0; k < d; k++) out[offset + k] = data.points[next * d + k]!;
       return;
     }
@@ -269,7 +239,7 @@ export function sampleAt(data: SplineData, us: ArrayLike<number>, order: number,
         for (let k = 0, i = base; k < d; k++, i += 4)
           out[o + k] = (c[i + 1]! + t * (2 * c[i + 2]! + t * 3 * c[i + 3]!)) / h;
       } else if (t === 1) {
-        const next = segment + 1 === data.count ? 0 : segment + 1;
+        const next = nextIndex(segment, data.count);
         for (let k = 0; k < d; k++) out[o + k] = points[next * d + k]!;
       } else {
         for (let k = 0, i = base; k < d; k++, i += 4)

@@ -4,7 +4,7 @@
  * @module
  */
 import { DEFAULT_ACCURACY } from '../base/constants.ts';
-import { arrayLike, describe, finiteEntries } from '../base/validate.ts';
+import { arrayLike, describe, finiteEntries, outVector } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import { arcLengthTable, checkAccuracy, PARTIAL_SHARE, SOLVE_SHARE, TABLE_SHARE } from './arc-length.ts';
 import { Cursor, solveLength } from './arc-length-solve.ts';
@@ -62,10 +62,7 @@ export function parametersAtLengths(
     }
     previous = s;
   }
-  if (out === undefined) out = new Float64Array(n);
-  else if (!(out instanceof Float64Array) || out.length < n) {
-    throw new TypeError(`out must be a Float64Array of length ≥ ${n}, got ${describe(out)}`);
-  }
+  out = outVector(out, n);
   const a = checkAccuracy(accuracy);
   if (n === 0) return out;
   const { cumulative } = arcLengthTable(data, TABLE_SHARE * a);

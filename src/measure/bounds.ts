@@ -9,6 +9,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
 
@@ -75,7 +76,7 @@ export function segmentBounds(
   offset = 0,
 ): void {
   const { dimension: d, coefficients: c } = data;
-  const next = segment + 1 === data.count ? 0 : segment + 1;
+  const next = nextIndex(segment, data.count);
   for (let k = 0; k < d; k++) {
     const j = (segment * d + k) * 4;
     const c0 = c[j]!;

@@ -7,7 +7,7 @@
  * @module
  */
 
-import { arrayLike, describe, finiteEntries, finiteNumber } from '../base/validate.ts';
+import { arrayLike, finiteEntries, finiteNumber, outVector } from '../base/validate.ts';
 import { type Location, locate, locateNear, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
 
@@ -169,10 +169,7 @@ export function curvatures(data: SplineData, us: ArrayLike<number>, out?: Float6
   const list = arrayLike(us, 'us') as ArrayLike<number>;
   const n = list.length;
   finiteEntries(list, 'us');
-  if (out === undefined) out = new Float64Array(n);
-  else if (!(out instanceof Float64Array) || out.length < n) {
-    throw new TypeError(`out must be a Float64Array of length ≥ ${n}, got ${describe(out)}`);
-  }
+  out = outVector(out, n);
   const d = data.dimension;
   ensure(d);
   const at: Location = { segment: 0, t: 0 };

@@ -7,6 +7,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { type BoxTree, buildBoxTree } from '../math/bbox.ts';
 
@@ -112,7 +113,7 @@ function buildHierarchy(data: SplineData): Hierarchy {
     const n = 1 << depths[s]!;
     const h = 1 / n;
     const third = h / 3;
-    const next = s + 1 === data.count ? 0 : s + 1;
+    const next = nextIndex(s, data.count);
     for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
       p0[k] = c[j]!;
       v0[k] = c[j + 1]!;

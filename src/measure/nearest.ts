@@ -16,7 +16,8 @@
  * @module
  */
 
-import { arrayLike, describe, finiteNumber } from '../base/validate.ts';
+import { nextIndex } from '../base/cyclic.ts';
+import { arrayLike, checkOutVector, describe, finiteNumber } from '../base/validate.ts';
 import { evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { boxDistanceSq } from '../math/bbox.ts';
 import { polynomialRoots } from '../math/poly-roots.ts';
@@ -60,7 +61,7 @@ function offer(data: SplineData, s: number, t: number, q: Float64Array, segments
   const { dimension: d, coefficients: c, knots } = data;
   let sum = 0;
   if (t === 1) {
-    const next = s + 1 === data.count ? 0 : s + 1;
+    const next = nextIndex(s, data.count);
     for (let k = 0; k < d; k++) {
       const e = data.points[next * d + k]! - q[k]!;
       sum += e * e;
@@ -75,7 +76,7 @@ function offer(data: SplineData, s: number, t: number, q: Float64Array, segments
   let seg = s;
   let local = t;
   if (t === 1 && (s + 1 < segments || data.closed)) {
-    seg = s + 1 === segments ? 0 : s + 1;
+    seg = nextIndex(s, segments);
     local = 0;
   }
   const u = local === 0 ? knots[seg]! : knots[seg]! + local * (knots[seg + 1]! - knots[seg]!);
@@ -220,11 +221,7 @@ function search(data: SplineData, q: Float64Array): void {
 
 function checkOut(out: NearestResult, d: number): Float64Array {
   if (out === null || typeof out !== 'object') throw new TypeError(`out must be an object, got ${describe(out)}`);
-  const point = out.point;
-  if (!(point instanceof Float64Array) || point.length < d) {
-    throw new TypeError(`out.point must be a Float64Array of length ≥ ${d}, got ${describe(point)}`);
-  }
-  return point;
+  return checkOutVector(out.point, d, 'out.point');
 }
 
 /**

@@ -5,7 +5,7 @@
  * @module
  */
 
-import { type Location, locate, type SplineData } from '../core/spline-data.ts';
+import { evaluateSegment, type Location, locate, type SplineData } from '../core/spline-data.ts';
 import type { SplineHandle } from '../core/spline-handle.ts';
 import { completeFrames, type Frames, readParameters, readSpline } from './frames.ts';
 import { firstDirection, reflectStep } from './transport.ts';
@@ -115,7 +115,7 @@ export function frenetFramesOf(data: SplineData, list: Float64Array): Frames {
   for (let j = 0; j < m; j++) {
     locate(data, list[j]!, where);
     status[j] = frenetAt(data, where.segment, where.t, where.t >= 1, tangents, binormals, 3 * j);
-    positionAt(data, where, positions, 3 * j);
+    evaluateSegment(data, where.segment, where.t, 0, positions, 3 * j);
   }
   // Tangents where the segment is constant: carried from the previous sample, or the first defined direction.
   let previous = -1;
@@ -149,17 +149,4 @@ export function frenetFramesOf(data: SplineData, list: Float64Array): Frames {
     else carry(j - 1, j);
   }
   return completeFrames(tangents, normals);
-}
-
-function positionAt(data: SplineData, where: Location, out: Float64Array, o: number): void {
-  const { segment, t } = where;
-  const c = data.coefficients;
-  if (t === 1) {
-    const next = segment + 1 === data.count ? 0 : segment + 1;
-    for (let k = 0; k < 3; k++) out[o + k] = data.points[next * 3 + k]!;
-    return;
-  }
-  for (let k = 0, j = segment * 12; k < 3; k++, j += 4) {
-    out[o + k] = c[j]! + t * (c[j + 1]! + t * (c[j + 2]! + t * c[j + 3]!));
-  }
 }

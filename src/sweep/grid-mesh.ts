@@ -4,6 +4,7 @@
  * direction T = X × Y and scale σ ≥ 0.
  * @module
  */
+import { nextIndex } from '../base/cyclic.ts';
 import { type Mesh, MeshBuilder } from './mesh.ts';
 import type { ProfileStations } from './profile.ts';
 import { triangulatePolygon } from './triangulate.ts';
@@ -129,9 +130,9 @@ export function ringMesh(profile: ProfileStations, rings: Rings, options: RingMe
   const strips = profile.closed ? stations : stations - 1;
   const ringSteps = rings.closed ? ringCount : ringCount - 1;
   for (let r = 0; r < ringSteps; r++) {
-    const r1 = weld && rings.closed ? (r + 1) % ringCount : r + 1;
+    const r1 = weld && rings.closed ? nextIndex(r, ringCount) : r + 1;
     for (let k = 0; k < strips; k++) {
-      const k1 = (k + 1) % stations;
+      const k1 = nextIndex(k, stations);
       const a = first[r]! + outColumn[k]!;
       const b = first[r]! + inColumn[k1]!;
       const c = first[r1]! + inColumn[k1]!;

@@ -15,7 +15,7 @@
  *   computer-aided design of space forms", MIT MAC-TR-41, 1967; Farin, *Curves and Surfaces for CAGD*, §16.
  * @module
  */
-import { arrayLike, describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { arrayLike, checkOrder, describe, finiteNumber, knownKeys, outVector } from '../base/validate.ts';
 import type { Mesh } from './mesh.ts';
 import { type SurfaceEvaluator, surfaceNormal, tessellateSurface } from './surface-mesh.ts';
 import { DERIVATIVE_NOISE } from './vector.ts';
@@ -118,21 +118,6 @@ function readCorners(value: unknown, name: string, dimension: number | undefined
       if (p.length !== d) throw new RangeError(`${name}[${i}][${j}] has ${p.length} coordinates, expected ${d}`);
       for (let k = 0; k < d; k++) out[(2 * i + j) * d + k] = finiteNumber(p[k], `${name}[${i}][${j}][${k}]`);
     }
-  }
-  return out;
-}
-
-function checkOrder(value: unknown, name: string): number {
-  if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) {
-    throw new RangeError(`${name} must be an integer ≥ 0, got ${describe(value)}`);
-  }
-  return value;
-}
-
-function outVector(out: Float64Array | undefined, d: number): Float64Array {
-  if (out === undefined) return new Float64Array(d);
-  if (!(out instanceof Float64Array) || out.length < d) {
-    throw new TypeError(`out must be a Float64Array of length ≥ ${d}, got ${describe(out)}`);
   }
   return out;
 }

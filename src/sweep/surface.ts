@@ -15,7 +15,7 @@
  * @module
  */
 
-import { arrayLike, describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { arrayLike, checkOrder, describe, finiteNumber, knownKeys, outVector } from '../base/validate.ts';
 import { locateInKnots } from '../core/spline-data.ts';
 import type { TangentMethod } from '../tangents/index.ts';
 import { type InterpolateOptions, interpolateData } from '../tangents/interpolate.ts';
@@ -285,18 +285,9 @@ export class HermiteSurface {
    * @throws RangeError for non-integer or negative orders, non-finite u or v, or a short `out`.
    */
   derivative(u: number, v: number, du = 1, dv = 0, out?: Float64Array): Float64Array {
-    for (const [value, name] of [
-      [du, 'du'],
-      [dv, 'dv'],
-    ] as const) {
-      if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) {
-        throw new RangeError(`${name} must be an integer ≥ 0, got ${describe(value)}`);
-      }
-    }
-    const o = out ?? new Float64Array(this.#d);
-    if (!(o instanceof Float64Array) || o.length < this.#d) {
-      throw new TypeError(`out must be a Float64Array of length ≥ ${this.#d}, got ${describe(out)}`);
-    }
+    checkOrder(du, 'du');
+    checkOrder(dv, 'dv');
+    const o = outVector(out, this.#d);
     this.#into(finiteNumber(u, 'u'), finiteNumber(v, 'v'), du, dv, o);
     return o;
   }

@@ -3,6 +3,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { describe, finiteNumber, knownKeys, oneOf } from '../base/validate.ts';
 import { evaluate, evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import type { SplineHandle } from '../core/spline-handle.ts';
@@ -112,7 +113,7 @@ function refineByTurn(data: SplineData, us: Float64Array, frames: Frames, maxTur
   const intervals = data.closed ? m : m - 1;
   for (let j = 0; j < intervals; j++) {
     const i = 3 * j;
-    const k = 3 * ((j + 1) % m);
+    const k = 3 * nextIndex(j, m);
     let trace = 0;
     for (let c = 0; c < 3; c++) trace += T[i + c]! * T[k + c]! + N[i + c]! * N[k + c]! + B[i + c]! * B[k + c]!;
     const angle = Math.acos(Math.min(1, Math.max(-1, (trace - 1) / 2)));

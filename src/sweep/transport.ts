@@ -3,7 +3,8 @@
  * (Wang et al. 2008, Algorithm 1) through an internal grid, with adaptive halving where the tangent turns fast.
  * @module
  */
-import { type Location, locate, type SplineData } from '../core/spline-data.ts';
+import { evaluate, type Location, locate, type SplineData } from '../core/spline-data.ts';
+import { locateInterval } from '../math/search.ts';
 import { dot3, leastAlignedNormal, norm3, normalize3, segmentDirection } from './vector.ts';
 
 /** Internal grid of the transport: every knot interval is crossed in at least this many equal steps of u. */
@@ -99,7 +100,7 @@ export class Transport {
   constructor(data: SplineData, u: number, normal: Float64Array | undefined) {
     this.#data = data;
     this.u = u;
-    sampleAt(data, u, this.x);
+    evaluate(data, u, 0, this.x);
     firstDirection(data, u, this.t);
     if (normal === undefined) leastAlignedNormal(this.r, 0, this.t, 0);
     else {
@@ -126,7 +127,7 @@ export class Transport {
 
   #advance(from: number, to: number, depth: number): void {
     const data = this.#data;
-    sampleAt(data, to, this.#x1);
+    evaluate(data, to, 0, this.#x1);
     if (!directionAt(data, to, this.#t1, this.#where)) this.#t1.set(this.t);
     if (depth < RMF_MAX_DEPTH && dot3(this.t, 0, this.#t1, 0) < COS_MAX_TURN) {
       const mid = 0.5 * (from + to);
@@ -137,22 +138,6 @@ export class Transport {
       }
     }
     reflectStep(this.x, this.t, this.r, this.#x1, this.#t1);
-  }
-}
-
-const pointScratch: Location = { segment: 0, t: 0 };
-
-function sampleAt(data: SplineData, u: number, out: Float64Array): void {
-  const { segment, t } = locate(data, u, pointScratch);
-  const d = 3;
-  const c = data.coefficients;
-  if (t === 1) {
-    const next = segment + 1 === data.count ? 0 : segment + 1;
-    for (let k = 0; k < d; k++) out[k] = data.points[next * d + k]!;
-    return;
-  }
-  for (let k = 0, j = segment * d * 4; k < d; k++, j += 4) {
-    out[k] = c[j]! + t * (c[j + 1]! + t * (c[j + 2]! + t * c[j + 3]!));
   }
 }
 
@@ -175,13 +160,7 @@ function nextGridPoint(data: SplineData, u: number): number {
     if (w < u0) w = u0;
   } else if (u < u0) return u0;
   else if (u >= uN) return Number.POSITIVE_INFINITY;
-  let lo = 0;
-  let hi = last;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >>> 1;
-    if (knots[mid]! <= w) lo = mid;
-    else hi = mid;
-  }
+  let lo = locateInterval(knots, w);
   // The first grid point of this or a later interval that, shifted back by whole periods, lies beyond u (rounding of
   // u − shift can leave w just below a knot that u has already reached).
   let j = Math.floor(((w - knots[lo]!) / (knots[lo + 1]! - knots[lo]!)) * RMF_STEPS_PER_SEGMENT) + 1;

@@ -5,6 +5,8 @@
  * @module
  */
 
+import { nextIndex, previousIndex } from '../base/cyclic.ts';
+
 function cross(xy: ArrayLike<number>, a: number, b: number, c: number): number {
   const ax = xy[2 * a]!;
   const ay = xy[2 * a + 1]!;
@@ -37,8 +39,8 @@ function samePoint(xy: ArrayLike<number>, a: number, b: number): boolean {
 export function triangulatePolygon(xy: ArrayLike<number>, count: number): Uint32Array {
   const out = new Uint32Array(3 * Math.max(0, count - 2));
   if (count < 3) return out;
-  const prev = Int32Array.from({ length: count }, (_, i) => (i + count - 1) % count);
-  const next = Int32Array.from({ length: count }, (_, i) => (i + 1) % count);
+  const prev = Int32Array.from({ length: count }, (_, i) => previousIndex(i, count));
+  const next = Int32Array.from({ length: count }, (_, i) => nextIndex(i, count));
   const ear = new Uint8Array(count);
   let remaining = count;
   const isEar = (i: number): boolean => {

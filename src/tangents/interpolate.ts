@@ -4,6 +4,7 @@
  * @module
  */
 
+import { nextIndex } from '../base/cyclic.ts';
 import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from '../base/validate.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './index.ts';
 import type { ResolvedEnds, Tangents } from './types.ts';
@@ -54,7 +55,7 @@ export function alphaKnots(points: Float64Array, dimension: number, alpha: numbe
   const segments = closed ? n : n - 1;
   const knots = new Float64Array(segments + 1);
   for (let s = 0; s < segments; s++) {
-    const next = s + 1 === n ? 0 : s + 1;
+    const next = nextIndex(s, n);
     // Scaled Euclidean norm, so that tiny differences do not underflow to a zero distance.
     let scale = 0;
     for (let k = 0; k < dimension; k++)

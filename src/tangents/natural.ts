@@ -17,6 +17,7 @@
  * @module
  */
 
+import { previousIndex } from '../base/cyclic.ts';
 import { oneOf } from '../base/validate.ts';
 import { solveCyclicTridiagonal, solveTridiagonal } from '../math/tridiagonal.ts';
 import { chords } from './ends.ts';
@@ -55,7 +56,7 @@ export function naturalTangents(problem: TangentProblem): Tangents {
   const upper = new Float64Array(n);
   const m = new Float64Array(n * d); // right-hand sides, then the solution in place
   for (let i = closed ? 0 : 1; i < segments; i++) {
-    const prev = (i - 1 + segments) % segments;
+    const prev = previousIndex(i, segments);
     const hp = h[prev]!;
     const hi = h[i]!;
     lower[i] = hi;
