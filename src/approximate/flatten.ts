@@ -22,15 +22,7 @@ import { nextIndex } from '../base/cyclic.ts';
 import { describe, finiteNumber } from '../base/validate.ts';
 import { checkPlanar, checkSink, type PolylineSink } from '../core/path-sink.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
-
-/**
- * √(a² + b²): the plain formula, ~3× faster than Math.hypot here, with Math.hypot as the fallback when the squares
- * overflow or underflow (|a|, |b| beyond ~1e±154), so the result is always right.
- */
-function norm2(a: number, b: number): number {
-  const r = Math.sqrt(a * a + b * b);
-  return r < Number.POSITIVE_INFINITY && (r > 1e-150 || (a === 0 && b === 0)) ? r : Math.hypot(a, b);
-}
+import { hypot2 } from '../math/vector.ts';
 
 /**
  * The most points `HermiteSpline.flatten` will emit, 10⁷. A tolerance whose a-priori count bound Σ⌈√(max|P″|/(8·tolerance))⌉
@@ -88,8 +80,8 @@ export function flatten(data: SplineData, tolerance: number, sink: PolylineSink)
   for (let s = 0; s < segments; s++) {
     const i = 8 * s;
     const m = Math.max(
-      norm2(2 * c[i + 2]!, 2 * c[i + 6]!),
-      norm2(2 * c[i + 2]! + 6 * c[i + 3]!, 2 * c[i + 6]! + 6 * c[i + 7]!),
+      hypot2(2 * c[i + 2]!, 2 * c[i + 6]!),
+      hypot2(2 * c[i + 2]! + 6 * c[i + 3]!, 2 * c[i + 6]! + 6 * c[i + 7]!),
     );
     bound += Math.max(1, Math.ceil(Math.sqrt(m / budget)));
   }
@@ -123,16 +115,16 @@ export function flatten(data: SplineData, tolerance: number, sink: PolylineSink)
     let qay = 2 * y2;
     while (a < 1) {
       const rem = 1 - a;
-      const m0 = norm2(qax, qay);
+      const m0 = hypot2(qax, qay);
       // The guaranteed step of test (i): |P″| is convex, so its max over [a, a + δ] is at an end.
       let safe = m0 > 0 ? Math.min(rem, Math.sqrt(budget / m0)) : rem;
-      const m1 = norm2(2 * x2 + 6 * x3 * (a + safe), 2 * y2 + 6 * y3 * (a + safe));
+      const m1 = hypot2(2 * x2 + 6 * x3 * (a + safe), 2 * y2 + 6 * y3 * (a + safe));
       if (m1 > m0) safe = Math.min(safe, Math.sqrt(budget / m1));
 
       // First candidate: from the normal acceleration |P′ × P″|/|P′| at a.
       const vx = x1 + a * (2 * x2 + 3 * a * x3);
       const vy = y1 + a * (2 * y2 + 3 * a * y3);
-      const v = norm2(vx, vy);
+      const v = hypot2(vx, vy);
       const na = v > 0 ? Math.abs(vx * qay - vy * qax) / v : m0;
       let d = na > 0 ? Math.min(rem, Math.sqrt(budget / na)) : rem;
 
@@ -152,7 +144,7 @@ export function flatten(data: SplineData, tolerance: number, sink: PolylineSink)
         let ok = false;
         const lx = tx - ax;
         const ly = ty - ay;
-        const l = norm2(lx, ly);
+        const l = hypot2(lx, ly);
         const forward =
           l > 0 && movesForward(lx * x1 + ly * y1, 2 * (lx * x2 + ly * y2), 3 * (lx * x3 + ly * y3), a, t);
         if (forward) {
@@ -162,7 +154,7 @@ export function flatten(data: SplineData, tolerance: number, sink: PolylineSink)
           ideal = g > 0 ? RETRY_FACTOR * Math.sqrt(budget / g) : rem;
         } else {
           // Test (i): parametric bound.
-          const m = Math.max(m0, norm2(qbx, qby));
+          const m = Math.max(m0, hypot2(qbx, qby));
           ok = dd * m <= budget;
           ideal = ok ? d : 0.5 * d;
         }

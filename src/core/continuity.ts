@@ -4,6 +4,7 @@
  * @module
  */
 import { nextIndex, previousIndex } from '../base/cyclic.ts';
+import { sumSquaresNorm } from '../math/vector.ts';
 import { evaluateSegment, type SplineData } from './spline-data.ts';
 
 /** A continuity class, strongest last: `'G0' < 'G1' < 'C1' < 'C2'`. */
@@ -18,12 +19,6 @@ export const CONTINUITIES: readonly Continuity[] = ['G0', 'G1', 'C1', 'C2'];
  * any join a person could see.
  */
 export const DEFAULT_CONTINUITY_TOLERANCE = 1e-9;
-
-function norm(v: Float64Array, offset: number, d: number): number {
-  let s = 0;
-  for (let k = 0; k < d; k++) s += v[offset + k]! ** 2;
-  return Math.sqrt(s);
-}
 
 /** Checks that knot `i` is a join: interior on an open spline, any knot on a closed one. */
 export function checkJoinIndex(data: SplineData, i: unknown, name = 'i'): number {
@@ -50,8 +45,8 @@ export function checkJoinIndex(data: SplineData, i: unknown, name = 'i'): number
 export function classifyJoin(data: SplineData, i: number, tolerance = DEFAULT_CONTINUITY_TOLERANCE): Continuity {
   const { dimension: d, inTangents, outTangents, knots, count } = data;
   const o = i * d;
-  const a = norm(inTangents, o, d);
-  const b = norm(outTangents, o, d);
+  const a = sumSquaresNorm(inTangents, o, d);
+  const b = sumSquaresNorm(outTangents, o, d);
   let diff = 0;
   for (let k = 0; k < d; k++) diff += (inTangents[o + k]! - outTangents[o + k]!) ** 2;
   if (Math.sqrt(diff) <= tolerance * Math.max(a, b)) {
@@ -64,7 +59,7 @@ export function classifyJoin(data: SplineData, i: number, tolerance = DEFAULT_CO
     evaluateSegment(data, i, 0, 2, r);
     let d2 = 0;
     for (let k = 0; k < d; k++) d2 += (l[k]! - r[k]!) ** 2;
-    const scale = Math.max(norm(l, 0, d), norm(r, 0, d), b / Math.min(hl, hr));
+    const scale = Math.max(sumSquaresNorm(l, 0, d), sumSquaresNorm(r, 0, d), b / Math.min(hl, hr));
     return Math.sqrt(d2) <= tolerance * scale ? 'C2' : 'C1';
   }
   if (a === 0 || b === 0) return 'G0';
@@ -94,8 +89,8 @@ export function enforceJoin(
   const outTangents = data.outTangents.slice();
   const o = i * d;
   if (kind === 'G1') {
-    const a = norm(inTangents, o, d);
-    const b = norm(outTangents, o, d);
+    const a = sumSquaresNorm(inTangents, o, d);
+    const b = sumSquaresNorm(outTangents, o, d);
     if (a > 0 && b > 0) for (let k = 0; k < d; k++) inTangents[o + k] = (a / b) * outTangents[o + k]!;
   } else if (kind === 'C1') {
     for (let k = 0; k < d; k++) inTangents[o + k] = outTangents[o + k]!;

@@ -159,6 +159,29 @@ export function evaluateSegment(
   }
 }
 
+/**
+ * The jet of segment `segment` at local t: its first, second and third derivatives with respect to t (not u; divide
+ * by h, h², h³ for d/du), written to `jet` at `offset`, `offset + d` and `offset + 2d`. From the power coefficients by
+ * Horner: P′ = c1 + t·(2c2 + t·3c3), P″ = 2c2 + 6c3·t, P‴ = 6c3. For curvature, frames and directions, which need
+ * all three at once.
+ * @example
+ * ```ts
+ * const jet = new Float64Array(3 * data.dimension);
+ * segmentJet(data, 0, 0.5, jet); // [P′(½), P″(½), P‴] of segment 0
+ * ```
+ */
+export function segmentJet(data: SplineData, segment: number, t: number, jet: Float64Array, offset = 0): void {
+  const { dimension: d, coefficients: c } = data;
+  for (let k = 0, j = segment * d * 4; k < d; k++, j += 4) {
+    const c1 = c[j + 1]!;
+    const c2 = c[j + 2]!;
+    const c3 = c[j + 3]!;
+    jet[offset + k] = c1 + t * (2 * c2 + t * 3 * c3);
+    jet[offset + d + k] = 2 * c2 + 6 * c3 * t;
+    jet[offset + 2 * d + k] = 6 * c3;
+  }
+}
+
 const scratch: Location = { segment: 0, t: 0 };
 
 /** The `order`-th derivative at spline parameter u into `out` (order 0 is the point). */

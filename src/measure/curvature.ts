@@ -8,8 +8,9 @@
  */
 
 import { arrayLike, finiteEntries, finiteNumber, outVector } from '../base/validate.ts';
-import { type Location, locate, locateNear, type SplineData, segmentCountOf } from '../core/spline-data.ts';
+import { type Location, locate, locateNear, type SplineData, segmentCountOf, segmentJet } from '../core/spline-data.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
+import { norm } from '../math/vector.ts';
 
 /**
  * Relative threshold below which two vectors count as parallel at a point of zero speed (|a × b| ≤ 8ε·|a||b|, a few
@@ -24,43 +25,12 @@ const PARALLEL_TOLERANCE = 8 * Number.EPSILON;
  */
 const COEFFICIENT_NOISE = 8 * Number.EPSILON;
 
-let first = new Float64Array(3);
-let second = new Float64Array(3);
-let third = new Float64Array(3);
+/** P′, P″, P‴ with respect to t of the segment being evaluated, at 0, d and 2d (`segmentJet`). */
+let jet = new Float64Array(9);
 const where: Location = { segment: 0, t: 0 };
 
 function ensure(d: number): void {
-  if (first.length < d) {
-    first = new Float64Array(d);
-    second = new Float64Array(d);
-    third = new Float64Array(d);
-  }
-}
-
-/** Writes P′, P″, P‴ with respect to t of segment s at t into first/second/third. */
-function derivativesAt(data: SplineData, s: number, t: number): void {
-  const { dimension: d, coefficients: c } = data;
-  for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
-    const c1 = c[j + 1]!;
-    const c2 = c[j + 2]!;
-    const c3 = c[j + 3]!;
-    first[k] = c1 + t * (2 * c2 + t * 3 * c3);
-    second[k] = 2 * c2 + 6 * c3 * t;
-    third[k] = 6 * c3;
-  }
-}
-
-/** |v| without overflow or underflow: scaled by the largest component. */
-function norm(v: Float64Array, d: number): number {
-  let m = 0;
-  for (let k = 0; k < d; k++) m = Math.max(m, Math.abs(v[k]!));
-  if (m === 0) return 0;
-  let sum = 0;
-  for (let k = 0; k < d; k++) {
-    const x = v[k]! / m;
-    sum += x * x;
-  }
-  return m * Math.sqrt(sum);
+  if (jet.length < 3 * d) jet = new Float64Array(3 * d);
 }
 
 /**
@@ -69,34 +39,34 @@ function norm(v: Float64Array, d: number): number {
  * are parallel (or zero): then the curve is locally a straight line and κ = 0.
  */
 function zeroSpeedCurvature(d: number): number {
-  const a = norm(second, d);
-  const b = norm(third, d);
+  const a = norm(jet, d, d);
+  const b = norm(jet, 2 * d, d);
   if (a === 0 || b === 0) return 0;
   // |a × b| by the sum of squared 2×2 minors (Lagrange's identity without its cancellation).
   let minors = 0;
   for (let i = 0; i < d; i++) {
     for (let j = i + 1; j < d; j++) {
-      const m = (second[i]! / a) * (third[j]! / b) - (second[j]! / a) * (third[i]! / b);
+      const m = (jet[d + i]! / a) * (jet[2 * d + j]! / b) - (jet[d + j]! / a) * (jet[2 * d + i]! / b);
       minors += m * m;
     }
   }
   return Math.sqrt(minors) <= PARALLEL_TOLERANCE ? 0 : Number.POSITIVE_INFINITY;
 }
 
-/** κ from first/second (any dimension), as documented on `curvature`. */
+/** κ from P′ and P″ in `jet` (any dimension), as documented on `curvature`. */
 function curvatureFromDerivatives(d: number): number {
-  const speed = norm(first, d);
+  const speed = norm(jet, 0, d);
   if (speed === 0) return zeroSpeedCurvature(d);
   if (d === 2) {
-    const cross = (first[0]! / speed) * second[1]! - (first[1]! / speed) * second[0]!;
+    const cross = (jet[0]! / speed) * jet[3]! - (jet[1]! / speed) * jet[2]!;
     return cross / speed / speed;
   }
   // |P′ × P″|/|P′|³ = |P″⊥|/|P′|², with P″⊥ = P″ − (T·P″)T the part of P″ normal to the unit tangent T = P′/|P′|.
   let along = 0;
-  for (let k = 0; k < d; k++) along += (first[k]! / speed) * second[k]!;
+  for (let k = 0; k < d; k++) along += (jet[k]! / speed) * jet[d + k]!;
   let sum = 0;
   for (let k = 0; k < d; k++) {
-    const normal = second[k]! - along * (first[k]! / speed);
+    const normal = jet[d + k]! - along * (jet[k]! / speed);
     sum += normal * normal;
   }
   return Math.sqrt(sum) / speed / speed;
@@ -112,7 +82,7 @@ function curvatureFromDerivatives(d: number): number {
  */
 export function segmentCurvature(data: SplineData, segment: number, t: number): number {
   ensure(data.dimension);
-  derivativesAt(data, segment, t);
+  segmentJet(data, segment, t, jet);
   return curvatureFromDerivatives(data.dimension);
 }
 
@@ -176,14 +146,14 @@ export function curvatures(data: SplineData, us: ArrayLike<number>, out?: Float6
   if (d === 2) return planarCurvatures(data, list, out, at);
   for (let j = 0; j < n; j++) {
     locateNear(data, list[j]!, at.segment, at);
-    derivativesAt(data, at.segment, at.t);
+    segmentJet(data, at.segment, at.t, jet);
     out[j] = curvatureFromDerivatives(d);
   }
   return out;
 }
 
 /**
- * `curvatures` in 2D: `derivativesAt` and `curvatureFromDerivatives` inlined, the same operations in the same order
+ * `curvatures` in 2D: `segmentJet` and `curvatureFromDerivatives` inlined, the same operations in the same order
  * (so the same doubles) without the scratch arrays; zero speed goes to the general path.
  */
 function planarCurvatures(data: SplineData, us: ArrayLike<number>, out: Float64Array, at: Location): Float64Array {
@@ -199,7 +169,7 @@ function planarCurvatures(data: SplineData, us: ArrayLike<number>, out: Float64A
     const y3 = c[y + 3]!;
     const fx = c[x + 1]! + t * (2 * x2 + t * 3 * x3);
     const fy = c[y + 1]! + t * (2 * y2 + t * 3 * y3);
-    // norm(first): scaled by the largest component.
+    // norm(P′): scaled by the largest component.
     const m = Math.max(Math.max(0, Math.abs(fx)), Math.abs(fy));
     if (m === 0) {
       out[j] = segmentCurvature(data, at.segment, t);

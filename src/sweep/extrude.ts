@@ -6,13 +6,13 @@
 import { describe, finiteNumber, knownKeys, readVector } from '../base/validate.ts';
 import { createSplineData } from '../core/spline-data.ts';
 import type { SplineHandle } from '../core/spline-handle.ts';
+import { cross3, leastAlignedNormal, norm3 } from '../math/vector.ts';
 import { readSpline } from './frames.ts';
 import { ringMesh } from './grid-mesh.ts';
 import { type Mesh, readCount, readWeld } from './mesh.ts';
 import { orientProfile, sampleProfile } from './profile.ts';
 import { type SweepOptions, sweepData } from './sweep.ts';
 import type { PathTrack } from './track.ts';
-import { cross3, leastAlignedNormal, norm3 } from './vector.ts';
 
 /** Options of {@link extrude}: those of `sweep` except the frame choice, with `caps` defaulting to closed profiles. */
 export type ExtrudeOptions = Omit<SweepOptions, 'frames' | 'normal' | 'closure'>;

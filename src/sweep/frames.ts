@@ -15,11 +15,11 @@
 import { arrayLike, describe, finiteNumber, knownKeys, oneOf, readVector } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import { type SplineHandle, splineDataOf } from '../core/spline-handle.ts';
+import { cross3, dot3, norm3, normalize3 } from '../math/vector.ts';
 import { lengthAt, splineLength } from '../measure/arc-length.ts';
 import type { TangentMethod } from '../tangents/index.ts';
 import { type PathTrack, readTrack, readTrackMethod } from './track.ts';
 import { Transport } from './transport.ts';
-import { cross3, dot3, norm3, normalize3 } from './vector.ts';
 
 /** Frames at a list of path parameters: each array holds 3 coordinates per parameter, flat (x0, y0, z0, x1, …). */
 export interface Frames {

@@ -5,19 +5,12 @@
  * @module
  */
 
-import { evaluateSegment, type Location, locate, type SplineData } from '../core/spline-data.ts';
+import { evaluateSegment, type Location, locate, type SplineData, segmentJet } from '../core/spline-data.ts';
 import type { SplineHandle } from '../core/spline-handle.ts';
+import { cross3, dot3, leastAlignedNormal, norm3, normalize3 } from '../math/vector.ts';
 import { completeFrames, type Frames, readParameters, readSpline } from './frames.ts';
 import { firstDirection, reflectStep } from './transport.ts';
-import {
-  coefficientScale,
-  cross3,
-  DERIVATIVE_NOISE,
-  dot3,
-  leastAlignedNormal,
-  normalize3,
-  segmentJet,
-} from './vector.ts';
+import { coefficientScale, DERIVATIVE_NOISE } from './vector.ts';
 
 /**
  * Below this sine of the angle between the tangent-giving derivative and the next one, their cross product is
@@ -30,10 +23,6 @@ const jet = new Float64Array(9);
 const crossScratch = new Float64Array(3);
 const inflection = new Float64Array(3);
 
-function norm(v: Float64Array, o: number): number {
-  return Math.hypot(v[o]!, v[o + 1]!, v[o + 2]!);
-}
-
 /**
  * The Frenet tangent and binormal of segment s at local t (one-sided: the left limit when `left`), into T[o..] and
  * B[o..]. Returns 2 when both are defined, 1 when only T is (locally straight), 0 when neither (a constant segment).
@@ -41,7 +30,7 @@ function norm(v: Float64Array, o: number): number {
 function frenetAt(data: SplineData, s: number, t: number, left: boolean, T: Float64Array, B: Float64Array, o: number) {
   segmentJet(data, s, t, jet);
   const noise = DERIVATIVE_NOISE * coefficientScale(data, s);
-  const norms = [norm(jet, 0), norm(jet, 3), norm(jet, 6)];
+  const norms = [norm3(jet, 0), norm3(jet, 3), norm3(jet, 6)];
   let a = 0;
   while (a < 3 && !(norms[a]! > noise)) a++;
   if (a === 3) return 0;
@@ -50,14 +39,14 @@ function frenetAt(data: SplineData, s: number, t: number, left: boolean, T: Floa
   for (let b = a + 1; b < 3; b++) {
     if (!(norms[b]! > noise)) continue;
     cross3(crossScratch, 0, jet, 3 * a, jet, 3 * b);
-    const perp = norm(crossScratch, 0) / norms[a]!;
+    const perp = norm3(crossScratch, 0) / norms[a]!;
     if (!(perp > Math.max(FRENET_PARALLEL * norms[b]!, noise))) continue;
     let sign = 1;
     if (a === 0 && b === 2) {
       // An inflection (P″ ∥ P′): P′ × P″ ≈ δ·(P′ × P‴) at offset δ from it. Take the side that P″'s normal part
       // shows when it is above the noise, else the one-sided limit of the evaluation (right, or left at the end).
       cross3(inflection, 0, jet, 0, jet, 3);
-      if (norm(inflection, 0) / norms[0]! > noise) sign = Math.sign(dot3(inflection, 0, crossScratch, 0)) || 1;
+      if (norm3(inflection, 0) / norms[0]! > noise) sign = Math.sign(dot3(inflection, 0, crossScratch, 0)) || 1;
       else if (left) sign = -1;
     }
     for (let k = 0; k < 3; k++) B[o + k] = sign * crossScratch[k]!;

@@ -5,10 +5,10 @@
  * @module
  */
 import { nextIndex } from '../base/cyclic.ts';
+import { cross3, norm3, normalize3 } from '../math/vector.ts';
 import { type Mesh, MeshBuilder } from './mesh.ts';
 import type { ProfileStations } from './profile.ts';
 import { triangulatePolygon } from './triangulate.ts';
-import { cross3, norm3, normalize3 } from './vector.ts';
 
 /** The rings a profile is carried through. */
 export interface Rings {

@@ -3,8 +3,9 @@
  * `HermiteSurface`.
  * @module
  */
+
+import { cross3, norm3, normalize3 } from '../math/vector.ts';
 import { type Mesh, MeshBuilder, readCount } from './mesh.ts';
-import { cross3, norm3, normalize3 } from './vector.ts';
 
 /** What the normal and the tessellation need from a surface. */
 export interface SurfaceEvaluator {

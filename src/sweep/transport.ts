@@ -5,7 +5,8 @@
  */
 import { evaluate, type Location, locate, type SplineData } from '../core/spline-data.ts';
 import { locateInterval } from '../math/search.ts';
-import { dot3, leastAlignedNormal, norm3, normalize3, segmentDirection } from './vector.ts';
+import { dot3, leastAlignedNormal, norm3, normalize3 } from '../math/vector.ts';
+import { segmentDirection } from './vector.ts';
 
 /** Internal grid of the transport: every knot interval is crossed in at least this many equal steps of u. */
 export const RMF_STEPS_PER_SEGMENT = 16;
