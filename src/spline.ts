@@ -27,6 +27,7 @@ import {
   type SplineData,
   sampleAt,
   sampleUniform,
+  segmentBezier,
   segmentCountOf,
 } from './core/spline-data.ts';
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
@@ -249,19 +250,7 @@ export class HermiteSpline {
     if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= segments) {
       throw new RangeError(`i must be an integer segment index in [0, ${segments - 1}], got ${describe(i)}`);
     }
-    const { dimension: d, points, inTangents, outTangents, knots } = data;
-    const o = outVector(out, 4 * d);
-    const next = nextIndex(i, data.count);
-    const h = knots[i + 1]! - knots[i]!;
-    for (let k = 0; k < d; k++) {
-      const p0 = points[i * d + k]!;
-      const p1 = points[next * d + k]!;
-      o[k] = p0;
-      o[d + k] = p0 + (h * outTangents[i * d + k]!) / 3;
-      o[2 * d + k] = p1 - (h * inTangents[next * d + k]!) / 3;
-      o[3 * d + k] = p1;
-    }
-    return o;
+    return segmentBezier(data, i, outVector(out, 4 * data.dimension));
   }
 
   /**

@@ -8,8 +8,7 @@
  * @module
  */
 
-import { nextIndex } from '../base/cyclic.ts';
-import { type SplineData, segmentCountOf } from './spline-data.ts';
+import { type SplineData, segmentBezier, segmentCountOf } from './spline-data.ts';
 
 /**
  * A drawing target with Canvas 2D method names. Coordinates are in the spline's own length units; the sink applies
@@ -72,9 +71,13 @@ export function checkSink(sink: unknown, methods: readonly string[]): void {
 
 const DRAW_METHODS = ['moveTo', 'bezierCurveTo', 'closePath'] as const;
 
+/** One segment's control points, [B0, B1, B2, B3] in 2-D. */
+const bezierScratch = new Float64Array(8);
+
 /**
  * Draws a planar spline exactly: one `moveTo(p0)`, then one `bezierCurveTo` per segment i with the controls
- * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (formulas.md F2; h_i = u_{i+1} − u_i),
+ * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (formulas.md F2; h_i = u_{i+1} − u_i; the
+ * doubles of `segmentBezier`),
  * then `closePath()` when the spline is closed (after the last segment, which already ends at p0).
  *
  * Exact: the Bézier is the segment itself, up to one rounding of each control coordinate. Cost O(segments), no
@@ -94,25 +97,12 @@ const DRAW_METHODS = ['moveTo', 'bezierCurveTo', 'closePath'] as const;
 export function drawTo(data: SplineData, sink: PathSink): void {
   checkPlanar(data, 'drawTo');
   checkSink(sink, DRAW_METHODS);
-  const { points: p, inTangents: tin, outTangents: tout, knots } = data;
+  const b = bezierScratch;
   const segments = segmentCountOf(data);
-  sink.moveTo(p[0]!, p[1]!);
+  sink.moveTo(data.points[0]!, data.points[1]!);
   for (let i = 0; i < segments; i++) {
-    const j = nextIndex(i, data.count);
-    const h = knots[i + 1]! - knots[i]!;
-    const x0 = p[2 * i]!;
-    const y0 = p[2 * i + 1]!;
-    const x1 = p[2 * j]!;
-    const y1 = p[2 * j + 1]!;
-    sink.bezierCurveTo(
-      // The same expression as HermiteSpline.segmentBezier, so both give identical controls.
-      x0 + (h * tout[2 * i]!) / 3,
-      y0 + (h * tout[2 * i + 1]!) / 3,
-      x1 - (h * tin[2 * j]!) / 3,
-      y1 - (h * tin[2 * j + 1]!) / 3,
-      x1,
-      y1,
-    );
+    segmentBezier(data, i, b);
+    sink.bezierCurveTo(b[2]!, b[3]!, b[4]!, b[5]!, b[6]!, b[7]!);
   }
   if (data.closed) sink.closePath();
 }

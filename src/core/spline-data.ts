@@ -182,6 +182,35 @@ export function segmentJet(data: SplineData, segment: number, t: number, jet: Fl
   }
 }
 
+/**
+ * Segment `segment` as its exact cubic Bézier control points [B0, B1, B2, B3], each `dimension` coordinates, written
+ * flat to `out` at `offset` (4·dimension numbers): B0 = p_i, B1 = p_i + h·out_i/3, B2 = p_{i+1} − h·in_{i+1}/3,
+ * B3 = p_{i+1}, with h = u_{i+1} − u_i (formulas.md F2; R0 = h·out_i, R1 = h·in_{i+1} as in TechNote eq. [4]), so
+ * B1 = P0 + R0/3 and B2 = P1 − R1/3. The closing segment of a closed spline ends at p_0.
+ * Exact up to two roundings per control coordinate (the product and the quotient); the ends are the points
+ * themselves. This is the one Hermite → Bézier conversion of spline data: `HermiteSpline.segmentBezier`, `drawTo`
+ * and through it `toSVGPath` all give these doubles.
+ * @example
+ * ```ts
+ * segmentBezier(dataOf(new HermiteSpline({ points: [[0, 0], [3, 0]], tangents: [[3, 3], [3, -3]] })), 0,
+ *   new Float64Array(8)); // [0, 0, 1, 1, 2, 1, 3, 0]
+ * ```
+ */
+export function segmentBezier(data: SplineData, segment: number, out: Float64Array, offset = 0): Float64Array {
+  const { dimension: d, points, inTangents, outTangents, knots } = data;
+  const next = nextIndex(segment, data.count);
+  const h = knots[segment + 1]! - knots[segment]!;
+  for (let k = 0; k < d; k++) {
+    const p0 = points[segment * d + k]!;
+    const p1 = points[next * d + k]!;
+    out[offset + k] = p0;
+    out[offset + d + k] = p0 + (h * outTangents[segment * d + k]!) / 3;
+    out[offset + 2 * d + k] = p1 - (h * inTangents[next * d + k]!) / 3;
+    out[offset + 3 * d + k] = p1;
+  }
+  return out;
+}
+
 const scratch: Location = { segment: 0, t: 0 };
 
 /** The `order`-th derivative at spline parameter u into `out` (order 0 is the point). */

@@ -97,7 +97,7 @@ export function leastAlignedNormal(out: Float64Array, o: number, t: ArrayLike<nu
  * |v| = m·√(Σ_k (v_k/m)²) (0 for the zero vector). Any dimension d ≥ 1; accurate to a few ε relative.
  * @example
  * ```ts
- * norm(Float64Array.of(3e200, 4e200), 0, 2); // 5e200 (the plain sum of squares would overflow)
+ * norm(Float64Array.of(3e200, 4e200), 0, 2); // ≈ 5e200 (the plain sum of squares would overflow)
  * ```
  */
 export function norm(v: ArrayLike<number>, offset: number, d: number): number {
@@ -134,7 +134,7 @@ export function sumSquaresNorm(v: ArrayLike<number>, offset: number, d: number):
  * @example
  * ```ts
  * hypot2(3, 4); // 5
- * hypot2(3e200, 4e200); // 5e200
+ * hypot2(3e200, 4e200); // ≈ 5e200, by Math.hypot
  * ```
  */
 export function hypot2(a: number, b: number): number {
