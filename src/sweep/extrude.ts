@@ -11,23 +11,13 @@ import { readSpline } from './frames.ts';
 import { ringMesh } from './grid-mesh.ts';
 import { type Mesh, readCount, readWeld } from './mesh.ts';
 import { orientProfile, sampleProfile } from './profile.ts';
-import { type SweepOptions, sweepData } from './sweep.ts';
+import { SWEEP_OPTIONS, type SweepOptions, sweepData } from './sweep.ts';
 import type { PathTrack } from './track.ts';
 
 /** Options of {@link extrude}: those of `sweep` except the frame choice, with `caps` defaulting to closed profiles. */
 export type ExtrudeOptions = Omit<SweepOptions, 'frames' | 'normal' | 'closure'>;
 
-const EXTRUDE_OPTIONS = [
-  'samples',
-  'tolerance',
-  'profileSamples',
-  'scale',
-  'scaleMethod',
-  'roll',
-  'rollMethod',
-  'caps',
-  'weld',
-];
+const EXTRUDE_OPTIONS = SWEEP_OPTIONS.filter((key) => key !== 'frames' && key !== 'normal' && key !== 'closure');
 
 /** A track of the fraction f ∈ [0, 1] read backwards: f ↦ track(1 − f) (the path runs from z = depth to 0). */
 function reversed(track: PathTrack | undefined): PathTrack | undefined {

@@ -72,22 +72,33 @@ export function orientProfile(data: SplineData): SplineData {
   return data.closed && signedArea2(data) < 0 ? reverseData(data) : data;
 }
 
+const secondScratch = new Float64Array(3);
+
+/**
+ * How many pieces of equal t segment `s` of a 2-D profile or a 3-D path is cut into so that every chord stays within
+ * `tolerance` of the curve: the least m ≥ 1 with (1/m)²/8·max|P″| ≤ tolerance, P″ = h²·d²P/du² taken with respect to
+ * t. |P″| is the norm of an affine function of t, so its maximum over the segment is at an end.
+ */
+export function tolerancePieces(data: SplineData, s: number, tolerance: number): number {
+  const second = secondScratch;
+  const h = data.knots[s + 1]! - data.knots[s]!;
+  let peak = 0;
+  for (const t of [0, 1]) {
+    evaluateSegment(data, s, t, 2, second);
+    const size =
+      data.dimension === 2 ? Math.hypot(second[0]!, second[1]!) : Math.hypot(second[0]!, second[1]!, second[2]!);
+    peak = Math.max(peak, h * h * size);
+  }
+  return Math.max(1, Math.ceil(Math.sqrt(peak / (8 * tolerance))));
+}
+
 function pieceCounts(data: SplineData, sampling: ProfileSampling, cumulative: Float64Array): Int32Array {
   const segments = segmentCountOf(data);
   const counts = new Int32Array(segments);
   if (sampling.tolerance !== undefined) {
-    // Pieces of equal t with Δt²/8·max|P″| ≤ tolerance: the chord then stays within tolerance (|P″| is affine in t,
-    // so its maximum over the segment is at an end).
-    const second = new Float64Array(2);
     let total = 0;
     for (let s = 0; s < segments; s++) {
-      const h = data.knots[s + 1]! - data.knots[s]!;
-      let peak = 0;
-      for (const t of [0, 1]) {
-        evaluateSegment(data, s, t, 2, second);
-        peak = Math.max(peak, h * h * Math.hypot(second[0]!, second[1]!));
-      }
-      counts[s] = Math.max(1, Math.ceil(Math.sqrt(peak / (8 * sampling.tolerance))));
+      counts[s] = tolerancePieces(data, s, sampling.tolerance);
       total += counts[s]!;
       if (!(total <= MAX_SWEEP_SAMPLES)) {
         throw new RangeError(`tolerance ${sampling.tolerance} needs more than ${MAX_SWEEP_SAMPLES} profile samples`);

@@ -5,7 +5,7 @@
 
 import { nextIndex } from '../base/cyclic.ts';
 import { describe, finiteNumber, knownKeys, oneOf } from '../base/validate.ts';
-import { evaluate, evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
+import { evaluate, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import type { SplineHandle } from '../core/spline-handle.ts';
 import { lengthAt, sampleByLength, splineLength } from '../measure/arc-length.ts';
 import type { TangentMethod } from '../tangents/index.ts';
@@ -13,7 +13,7 @@ import { type FrameClosure, type Frames, readFrameOptions, readSpline, rollFrame
 import { frenetFramesOf } from './frenet.ts';
 import { ringMesh } from './grid-mesh.ts';
 import { type Mesh, readCount, readWeld } from './mesh.ts';
-import { MAX_SWEEP_SAMPLES, orientProfile, sampleProfile } from './profile.ts';
+import { MAX_SWEEP_SAMPLES, orientProfile, sampleProfile, tolerancePieces } from './profile.ts';
 import { type PathTrack, readTrack, readTrackMethod } from './track.ts';
 
 /** Default number of rings per path segment when neither `samples` nor `tolerance` is given. */
@@ -47,7 +47,8 @@ export interface SweepOptions {
   readonly weld?: boolean;
 }
 
-const OPTIONS = [
+/** The option names `sweep` accepts (`extrude` takes these but the frame choice). */
+export const SWEEP_OPTIONS: readonly string[] = [
   'samples',
   'tolerance',
   'profileSamples',
@@ -83,17 +84,11 @@ function ringsByCount(data: SplineData, count: number): { us: Float64Array; vs: 
 /** Ring parameters for a tolerance: per segment, equal t-pieces with Δt²/8·max|P″| ≤ tolerance. */
 function ringsByTolerance(data: SplineData, tolerance: number): Float64Array {
   const segments = segmentCountOf(data);
-  const second = new Float64Array(3);
   const us: number[] = [];
   for (let s = 0; s < segments; s++) {
     const a = data.knots[s]!;
     const h = data.knots[s + 1]! - a;
-    let peak = 0;
-    for (const t of [0, 1]) {
-      evaluateSegment(data, s, t, 2, second);
-      peak = Math.max(peak, h * h * Math.hypot(second[0]!, second[1]!, second[2]!));
-    }
-    const pieces = Math.max(1, Math.ceil(Math.sqrt(peak / (8 * tolerance))));
+    const pieces = tolerancePieces(data, s, tolerance);
     if (us.length + pieces > MAX_SWEEP_SAMPLES) {
       throw new RangeError(`tolerance ${tolerance} needs more than ${MAX_SWEEP_SAMPLES} rings`);
     }
@@ -186,7 +181,7 @@ export function sweepData(profileData: SplineData, data: SplineData, options: Sw
   if (options === null || typeof options !== 'object') {
     throw new TypeError(`options must be an object, got ${describe(options)}`);
   }
-  knownKeys(options, 'options', OPTIONS);
+  knownKeys(options, 'options', SWEEP_OPTIONS);
   const tolerance = options.tolerance === undefined ? undefined : readTolerance(options.tolerance, 'options.tolerance');
   if (tolerance !== undefined && options.samples !== undefined) {
     throw new RangeError('give options.samples or options.tolerance, not both');
