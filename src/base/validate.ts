@@ -222,3 +222,24 @@ export function checkOrder(order: unknown, name = 'order'): number {
   }
   return order;
 }
+
+/**
+ * An optional output array of an exact size (a matrix, one segment's geometry): `out` itself when it is a
+ * `Float64Array` of exactly `length` entries, a new zeroed one when it is `undefined`.
+ * @throws TypeError if `out` is not a `Float64Array`, RangeError if its length differs, both naming `name`, e.g.
+ *   `out must be a Float64Array of length 4, got one of length 3`.
+ * @example
+ * ```ts
+ * exactOutVector(undefined, 16); // a new Float64Array(16)
+ * ```
+ */
+export function exactOutVector(out: Float64Array | undefined, length: number, name = 'out'): Float64Array {
+  if (out === undefined) return new Float64Array(length);
+  if (!(out instanceof Float64Array)) {
+    throw new TypeError(`${name} must be a Float64Array of length ${length}, got ${describe(out)}`);
+  }
+  if (out.length !== length) {
+    throw new RangeError(`${name} must be a Float64Array of length ${length}, got one of length ${out.length}`);
+  }
+  return out;
+}

@@ -11,7 +11,7 @@
  * @module
  */
 
-import { arrayLike, describe, finiteNumber, oneOf } from '../base/validate.ts';
+import { arrayLike, describe, exactOutVector, finiteNumber, oneOf } from '../base/validate.ts';
 import { SINGULAR_PIVOT, solve4 } from '../math/matrix4.ts';
 
 /** A cubic basis matrix M: 16 numbers, row-major, row 0 multiplies t³. Treat as immutable. */
@@ -164,24 +164,12 @@ export function checkDimension(dimension: unknown, name = 'dimension'): number {
   return d;
 }
 
-/** @internal Validates a derivative order: an integer in 0..3. */
-export function checkOrder(order: unknown, name = 'order'): number {
+/** @internal Validates the derivative order of a cubic: an integer in 0..3 (TypeError for a non-number). */
+export function checkCubicOrder(order: unknown, name = 'order'): number {
   const n = finiteNumber(order, name);
   if (!Number.isInteger(n) || n < 0 || n > 3)
     throw new RangeError(`${name} must be an integer in 0..3, got ${describe(n)}`);
   return n;
-}
-
-/** @internal Returns `out`, or a new array: TypeError if it is not a Float64Array, RangeError if not of `length`. */
-export function checkOut(out: Float64Array | undefined, length: number, name = 'out'): Float64Array {
-  if (out === undefined) return new Float64Array(length);
-  if (!(out instanceof Float64Array)) {
-    throw new TypeError(`${name} must be a Float64Array of length ${length}, got ${describe(out)}`);
-  }
-  if (out.length !== length) {
-    throw new RangeError(`${name} must be a Float64Array of length ${length}, got one of length ${out.length}`);
-  }
-  return out;
 }
 
 /** @internal Checks that flat geometry holds `count·dimension` finite numbers. */
@@ -217,8 +205,8 @@ function monomials(t: number, order: number): [number, number, number, number] {
 export function blend(M: ArrayLike<number>, t: number, out?: Float64Array, order = 0): Float64Array {
   checkMatrix(M, 'M');
   finiteNumber(t, 't');
-  const [a, b, c, d] = monomials(t, checkOrder(order));
-  const o = checkOut(out, 4);
+  const [a, b, c, d] = monomials(t, checkCubicOrder(order));
+  const o = exactOutVector(out, 4);
   for (let j = 0; j < 4; j++) o[j] = a * M[j]! + b * M[4 + j]! + c * M[8 + j]! + d * M[12 + j]!;
   return o;
 }
@@ -243,7 +231,7 @@ export function basisConversionMatrix(
 ): Float64Array {
   checkMatrix(from, 'from');
   checkMatrix(to, 'to');
-  const c = checkOut(out, 16);
+  const c = exactOutVector(out, 16);
   const eTo = findExact(to);
   if (!eTo) {
     try {
@@ -286,7 +274,7 @@ export function convertBasis(
   const dim = checkDimension(dimension);
   const flat = readControls(g, dim);
   const c = basisConversionMatrix(from, to);
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   for (let k = 0; k < dim; k++) {
     const g0 = flat[k]!;
     const g1 = flat[dim + k]!;
@@ -326,7 +314,7 @@ export function powerCoefficients(
   checkMatrix(M, 'M');
   const dim = checkDimension(dimension);
   checkFlat(g, 4, dim);
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   for (let k = 0; k < dim; k++) {
     const g0 = g[k]!;
     const g1 = g[dim + k]!;
@@ -367,8 +355,8 @@ export function powerDerivative(
   if (!lazy) checkFlat(c, 4, dim, 'c');
   else if (c.length !== 4 * dim) throw new RangeError(`c must hold 4·dimension = ${4 * dim} numbers, got ${c.length}`);
   finiteNumber(t, 't');
-  const n = checkOrder(order);
-  const o = checkOut(out, dim);
+  const n = checkCubicOrder(order);
+  const o = exactOutVector(out, dim);
   for (let k = 0; k < dim; k++) {
     const c3 = c[4 * k]!;
     const c2 = c[4 * k + 1]!;

@@ -13,8 +13,8 @@
  * @module
  */
 
-import { arrayLike, describe, finiteNumber, numberInRange } from '../base/validate.ts';
-import { blend, checkDimension, checkFlat, checkOrder, checkOut, HERMITE } from './basis.ts';
+import { arrayLike, describe, exactOutVector, finiteNumber, numberInRange } from '../base/validate.ts';
+import { blend, checkCubicOrder, checkDimension, checkFlat, HERMITE } from './basis.ts';
 
 /** √3/36: the max of |t(1−t)(1−2t)|/2 on [0, 1], the error factor of the mid-point quadratic (formulas.md F18). */
 const SQRT3_OVER_36 = Math.sqrt(3) / 36;
@@ -101,7 +101,7 @@ function coordinate(p0: number, p1: number, r0: number, r1: number, t: number, o
 export function segmentPointBlend(g: Geometry, dim: number, t: number, out?: Float64Array, weight = 1): Float64Array {
   dim = setup(g, dim, weight);
   finiteNumber(t, 't');
-  const o = checkOut(out, dim);
+  const o = exactOutVector(out, dim);
   const t2 = t * t;
   const t3 = t2 * t;
   const b1 = 2 * t3 - 3 * t2 + 1;
@@ -128,7 +128,7 @@ const HERMITE_MATRIX = Float64Array.from(HERMITE);
 export function segmentPointMatrix(g: Geometry, dim: number, t: number, out?: Float64Array, weight = 1): Float64Array {
   dim = setup(g, dim, weight);
   const m = blend(HERMITE_MATRIX, t, rowScratch);
-  const o = checkOut(out, dim);
+  const o = exactOutVector(out, dim);
   each(g, dim, weight, (p0, p1, r0, r1, k) => {
     o[k] = m[0]! * p0 + m[1]! * p1 + m[2]! * r0 + m[3]! * r1;
   });
@@ -149,7 +149,7 @@ export function segmentPointMatrix(g: Geometry, dim: number, t: number, out?: Fl
 export function segmentPoint(g: Geometry, dim: number, t: number, out?: Float64Array, weight = 1): Float64Array {
   dim = setup(g, dim, weight);
   finiteNumber(t, 't');
-  const o = checkOut(out, dim);
+  const o = exactOutVector(out, dim);
   const s = 1 - t;
   for (let k = 0; k < dim; k++) {
     const p0 = g[k]!;
@@ -183,8 +183,8 @@ export function segmentDerivative(
 ): Float64Array {
   dim = setup(g, dim, weight);
   finiteNumber(t, 't');
-  const n = checkOrder(order);
-  const o = checkOut(out, dim);
+  const n = checkCubicOrder(order);
+  const o = exactOutVector(out, dim);
   for (let k = 0; k < dim; k++) {
     o[k] = coordinate(g[k]!, g[dim + k]!, weight * g[2 * dim + k]!, weight * g[3 * dim + k]!, t, n);
   }
@@ -200,7 +200,7 @@ export function segmentDerivative(
  */
 export function hermitePowerCoefficients(g: Geometry, dim: number, weight = 1, out?: Float64Array): Float64Array {
   dim = setup(g, dim, weight);
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   each(g, dim, weight, (p0, p1, r0, r1, k) => {
     const d = p1 - p0;
     o.set([r0 + r1 - 2 * d, 3 * d - 2 * r0 - r1, r0, p0], 4 * k);
@@ -226,8 +226,8 @@ export function splitSegment(
 ): [Float64Array, Float64Array] {
   dim = setup(g, dim, weight);
   numberInRange(t, 't', 0, 1);
-  const left = checkOut(outLeft, 4 * dim, 'outLeft');
-  const right = checkOut(outRight, 4 * dim, 'outRight');
+  const left = exactOutVector(outLeft, 4 * dim, 'outLeft');
+  const right = exactOutVector(outRight, 4 * dim, 'outRight');
   if (left === right) throw new RangeError('outLeft and outRight must be different arrays');
   each(g, dim, weight, (p0, p1, r0, r1, k) => {
     const pt = coordinate(p0, p1, r0, r1, t, 0);
@@ -256,7 +256,7 @@ export function subsegment(
   dim = setup(g, dim, weight);
   finiteNumber(t0, 't0');
   finiteNumber(t1, 't1');
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   const h = t1 - t0;
   each(g, dim, weight, (p0, p1, r0, r1, k) => {
     const at = (t: number, n: number) => coordinate(p0, p1, r0, r1, t, n);
@@ -271,7 +271,7 @@ export function subsegment(
  */
 export function reverseSegment(g: Geometry, dim: number, out?: Float64Array, weight = 1): Float64Array {
   dim = setup(g, dim, weight);
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   each(g, dim, weight, (p0, p1, r0, r1, k) => put(o, dim, k, p1, p0, -r1, -r0));
   return finish(o, g, 'reverseSegment');
 }
@@ -284,7 +284,7 @@ export function reverseSegment(g: Geometry, dim: number, out?: Float64Array, wei
  */
 export function hermiteToBezier(g: Geometry, dim: number, out?: Float64Array, weight = 1): Float64Array {
   dim = setup(g, dim, weight);
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   each(g, dim, weight, (p0, p1, r0, r1, k) => put(o, dim, k, p0, p0 + r0 / 3, p1 - r1 / 3, p1));
   return finish(o, g, 'hermiteToBezier');
 }
@@ -298,7 +298,7 @@ export function hermiteToBezier(g: Geometry, dim: number, out?: Float64Array, we
 export function bezierToHermite(b: Geometry, dim: number, out?: Float64Array): Float64Array {
   dim = checkDimension(dim, 'dim');
   checkFlat(b, 4, dim, 'b');
-  const o = checkOut(out, 4 * dim);
+  const o = exactOutVector(out, 4 * dim);
   each(b, dim, 1, (b0, b1, b2, b3, k) => put(o, dim, k, b0, b3, 3 * (b1 - b0), 3 * (b3 - b2)));
   return finish(o, b, 'bezierToHermite', 'b');
 }

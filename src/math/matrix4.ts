@@ -4,7 +4,7 @@
  * @module
  */
 
-import { arrayLike, finiteNumber } from '../base/validate.ts';
+import { arrayLike, exactOutVector, finiteNumber } from '../base/validate.ts';
 
 /**
  * Relative pivot threshold of {@link solve4}: a pivot with |pivot| ≤ SINGULAR_PIVOT·max|a_ij| means the matrix is
@@ -19,13 +19,6 @@ function readMatrix4(m: unknown, name: string): ArrayLike<number> {
   return a as ArrayLike<number>;
 }
 
-function output(out: Float64Array | undefined, name: string): Float64Array {
-  if (out === undefined) return new Float64Array(16);
-  if (!(out instanceof Float64Array)) throw new TypeError(`${name} must be a Float64Array of length 16`);
-  if (out.length !== 16) throw new RangeError(`${name} must be a Float64Array of length 16, got length ${out.length}`);
-  return out;
-}
-
 /**
  * Matrix product C = A·B, c_ij = Σ_k a_ik·b_kj.
  *
@@ -38,7 +31,7 @@ function output(out: Float64Array | undefined, name: string): Float64Array {
 export function multiply4(a: ArrayLike<number>, b: ArrayLike<number>, out?: Float64Array): Float64Array {
   readMatrix4(a, 'a');
   readMatrix4(b, 'b');
-  const c = output(out, 'out');
+  const c = exactOutVector(out, 16);
   const t = new Float64Array(16);
   for (let i = 0; i < 4; i++) {
     for (let j = 0; j < 4; j++) {
@@ -64,7 +57,7 @@ export function multiply4(a: ArrayLike<number>, b: ArrayLike<number>, out?: Floa
 export function solve4(a: ArrayLike<number>, b: ArrayLike<number>, out?: Float64Array): Float64Array {
   readMatrix4(a, 'a');
   readMatrix4(b, 'b');
-  const x = output(out, 'out');
+  const x = exactOutVector(out, 16);
   // Augmented 4×8 working matrix, row-major.
   const w = new Float64Array(32);
   let scale = 0;

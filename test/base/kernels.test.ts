@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { nextIndex, previousIndex } from '../../src/base/cyclic.ts';
-import { checkOrder, checkOutVector, outVector } from '../../src/base/validate.ts';
+import { checkOrder, checkOutVector, exactOutVector, outVector } from '../../src/base/validate.ts';
 
 describe('nextIndex / previousIndex', () => {
   test('step by one and wrap at the ends of the cycle', () => {
@@ -34,6 +34,21 @@ describe('checkOutVector / outVector', () => {
       new TypeError('out.point must be a Float64Array of length ≥ 1, got undefined'),
     );
     expect(() => outVector([0, 0] as never, 2)).toThrow(TypeError);
+  });
+});
+
+describe('exactOutVector', () => {
+  test('takes exactly `length` entries, allocates for undefined, and names the argument otherwise', () => {
+    const a = new Float64Array(4);
+    expect(exactOutVector(a, 4)).toBe(a);
+    expect(exactOutVector(undefined, 16).length).toBe(16);
+    expect(() => exactOutVector(new Float64Array(3), 4)).toThrow(
+      new RangeError('out must be a Float64Array of length 4, got one of length 3'),
+    );
+    expect(() => exactOutVector(new Float64Array(5), 4, 'outLeft')).toThrow(RangeError);
+    expect(() => exactOutVector([0, 0, 0, 0] as never, 4)).toThrow(
+      new TypeError('out must be a Float64Array of length 4, got an array of length 4'),
+    );
   });
 });
 
