@@ -31,7 +31,7 @@
  * locateInterval(knots, 3.5, 1); // 2, found from the hint's neighbour
  * ```
  */
-export function locateInterval(sorted: ArrayLike<number>, x: number, hint = -1): number {
+export function locateInterval(sorted: Float64Array, x: number, hint = -1): number {
   const last = sorted.length - 1;
   if (x >= sorted[last]!) return last - 1;
   if (!(x > sorted[0]!)) return 0;
