@@ -78,8 +78,8 @@ export interface Location {
  * Finds the interval of `u` in strictly increasing `knots` ({@link locateInterval}): at an interior knot the interval
  * that starts there; at the last knot the end of the last interval. Open (`closed` false): outside the knots, the end
  * intervals are extrapolated (t < 0 or t > 1); closed: u is wrapped into its period [u_0, u_N) first. `hint` (the
- * previous call's segment, optional) only makes the search cheaper: O(1) when u lies in that segment or the next,
- * O(log n) at worst; the result is the same with or without it.
+ * previous call's segment, optional) only makes the search cheaper: O(1) when u lies in that segment or one of the
+ * next few, O(log n) at worst; the result is the same with or without it.
  */
 export function locateInKnots(
   knots: Float64Array,
@@ -110,11 +110,17 @@ export function locate(data: SplineData, u: number, out: Location = { segment: 0
 /**
  * {@link locate} with a hint, `hint` the previous call's segment: the same segment and bit-identical t (the unique
  * interval with u_s ≤ u < u_{s+1}, the same end and wrapping conventions, the same t = (u − u_s)/h_s). The hinted
- * segment and its neighbour are checked first, then steps forward double ({@link locateInterval}), so for
- * non-decreasing u the cost is O(1) amortized per call (O(count + segments) for a sorted batch); O(log n) at worst.
+ * segment and the next few are checked first, then binary search ({@link locateInterval}), so for non-decreasing u
+ * that moves by at most a few segments per call the cost is O(1) per call; never worse than O(log n) + 4 steps.
  */
 export function locateNear(data: SplineData, u: number, hint: number, out: Location): Location {
-  return locateInKnots(data.knots, data.closed, u, out, hint);
+  const { knots } = data;
+  // Inside the domain no wrapping is needed: the search directly (one call less on the hot path of a batch).
+  if (data.closed && !(u >= knots[0]! && u <= knots[knots.length - 1]!)) return locateInKnots(knots, true, u, out);
+  const lo = locateInterval(knots, u, hint);
+  out.segment = lo;
+  out.t = (u - knots[lo]!) / (knots[lo + 1]! - knots[lo]!);
+  return out;
 }
 
 /**

@@ -2,12 +2,8 @@ import { describe, expect, test } from 'vitest';
 import { locateInterval } from '../../src/math/search.ts';
 import { type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
-/**
- * The oracle, by linear scan: the last i in 0 … N − 1 with sorted[i] ≤ x; 0 at and below sorted[0] (even when
- * sorted[1] = sorted[0]) and for NaN.
- */
+/** The oracle, by linear scan: the last i in 0 … N − 1 with sorted[i] ≤ x; 0 when there is none (or x is NaN). */
 function scan(sorted: Float64Array, x: number): number {
-  if (!(x > sorted[0]!)) return 0;
   let found = 0;
   for (let i = 0; i < sorted.length - 1; i++) if (sorted[i]! <= x) found = i;
   return found;
