@@ -76,8 +76,7 @@ const bezierScratch = new Float64Array(8);
 
 /**
  * Draws a planar spline exactly: one `moveTo(p0)`, then one `bezierCurveTo` per segment i with the controls
- * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (formulas.md F2; h_i = u_{i+1} − u_i; the
- * doubles of `segmentBezier`),
+ * B1 = p_i + h_i·out_i/3, B2 = p_{i+1} − h_i·in_{i+1}/3 and end p_{i+1} (docs/formulas.md F2; h_i = u_{i+1} − u_i),
  * then `closePath()` when the spline is closed (after the last segment, which already ends at p0).
  *
  * Exact: the Bézier is the segment itself, up to one rounding of each control coordinate. Cost O(segments), no

@@ -18,9 +18,8 @@
  * @module
  */
 import { DEFAULT_ACCURACY } from '../base/constants.ts';
-import { checkOutVector, describe, finiteNumber } from '../base/validate.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
 import { evaluateSegment, locate, type SplineData, segmentCountOf } from '../core/spline-data.ts';
-import { locateInterval } from '../math/search.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
 import { Cursor, solveLength } from './arc-length-solve.ts';
 import { speedSplits } from './arc-length-speed.ts';
@@ -59,6 +58,13 @@ function checkLocal(t: unknown, name: string): void {
   if (!(finiteNumber(t, name) >= 0 && (t as number) <= 1)) {
     throw new RangeError(`${name} must be in [0, 1], got ${describe(t)}`);
   }
+}
+
+function checkOut(out: unknown, length: number): Float64Array {
+  if (!(out instanceof Float64Array) || out.length < length) {
+    throw new TypeError(`out must be a Float64Array of length ≥ ${length}, got ${describe(out)}`);
+  }
+  return out;
 }
 
 function buildTable(data: SplineData, accuracy: number): ArcLengthTable {
@@ -230,7 +236,13 @@ function inverse(data: SplineData, s: number, accuracy: number): void {
     return;
   }
   // The last segment whose start is ≤ s.
-  const lo = locateInterval(cumulative, s);
+  let lo = 0;
+  let hi = segments;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (cumulative[mid]! <= s) lo = mid;
+    else hi = mid;
+  }
   cursor.bind(data, 0.5 * PARTIAL_SHARE * accuracy).reset(lo);
   found.segment = lo;
   found.t = solveLength(cursor, s - cumulative[lo]!, SOLVE_SHARE * accuracy);
@@ -283,7 +295,7 @@ export function pointAtLength(
   out: Float64Array,
   accuracy: number = DEFAULT_ACCURACY,
 ): Float64Array {
-  checkOutVector(out, data.dimension);
+  checkOut(out, data.dimension);
   inverse(data, finiteNumber(s, 's'), checkAccuracy(accuracy));
   evaluateSegment(data, found.segment, found.t, 0, out);
   return out;
@@ -321,8 +333,10 @@ export function sampleByLength(
     throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
   }
   const d = data.dimension;
-  checkOutVector(out, count * d);
-  if (parameters !== undefined) checkOutVector(parameters, count, 'parameters');
+  checkOut(out, count * d);
+  if (parameters !== undefined && (!(parameters instanceof Float64Array) || parameters.length < count)) {
+    throw new TypeError(`parameters must be a Float64Array of length ≥ ${count}, got ${describe(parameters)}`);
+  }
   const a = checkAccuracy(accuracy);
   const { cumulative } = arcLengthTable(data, TABLE_SHARE * a);
   const { knots } = data;

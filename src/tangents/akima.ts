@@ -16,7 +16,6 @@
  *   (1970), doi 10.1145/321607.321609; C. Moler, "Makima piecewise cubic interpolation", MathWorks blog (2019).
  * @module
  */
-import { nextIndex } from '../base/cyclic.ts';
 import { oneOf } from '../base/validate.ts';
 import { fillLocalEnds } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
@@ -67,7 +66,7 @@ export function akimaTangents(problem: TangentProblem, modified: boolean): Tange
     if (closed) {
       for (let j = 0; j < n + 3; j++) {
         const s = (j - 2 + 2 * n) % n;
-        const next = nextIndex(s, n) * d;
+        const next = ((s + 1) % n) * d;
         p[j] = (points[next + k]! - points[s * d + k]!) / (knots[s + 1]! - knots[s]!);
       }
     } else {

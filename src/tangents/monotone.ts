@@ -16,7 +16,6 @@
  *   F. N. Fritsch, R. E. Carlson, SIAM J. Numer. Anal. 17(2):238–246 (1980), doi 10.1137/0717021.
  * @module
  */
-import { previousIndex } from '../base/cyclic.ts';
 import { oneOf } from '../base/validate.ts';
 import { chords, fillLocalEnds } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
@@ -64,7 +63,7 @@ export function monotoneTangents(problem: TangentProblem): Tangents {
   const { h, slope } = chords(problem);
   const m = new Float64Array(n * d);
   for (let i = closed ? 0 : 1; i < segments; i++) {
-    const prev = previousIndex(i, segments);
+    const prev = (i - 1 + segments) % segments;
     const w1 = 2 * h[i]! + h[prev]!;
     const w2 = h[i]! + 2 * h[prev]!;
     for (let k = 0; k < d; k++) {

@@ -17,7 +17,6 @@
  * @module
  */
 
-import { previousIndex } from '../base/cyclic.ts';
 import { oneOf } from '../base/validate.ts';
 import { solveCyclicTridiagonal, solveTridiagonal } from '../math/tridiagonal.ts';
 import { chords } from './ends.ts';
@@ -56,7 +55,7 @@ export function naturalTangents(problem: TangentProblem): Tangents {
   const upper = new Float64Array(n);
   const m = new Float64Array(n * d); // right-hand sides, then the solution in place
   for (let i = closed ? 0 : 1; i < segments; i++) {
-    const prev = previousIndex(i, segments);
+    const prev = (i - 1 + segments) % segments;
     const hp = h[prev]!;
     const hi = h[i]!;
     lower[i] = hi;
