@@ -6,7 +6,17 @@
  */
 
 import { flatten } from './approximate/flatten.ts';
-import { arrayLike, describe, finiteEntries, finiteNumber, oneOf, readVector } from './base/validate.ts';
+import { nextIndex } from './base/cyclic.ts';
+import {
+  arrayLike,
+  checkOrder,
+  describe,
+  finiteEntries,
+  finiteNumber,
+  oneOf,
+  outVector,
+  readVector,
+} from './base/validate.ts';
 import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './core/continuity.ts';
 import { drawTo, type PathSink, type PolylineSink } from './core/path-sink.ts';
 import {
@@ -17,6 +27,7 @@ import {
   type SplineData,
   sampleAt,
   sampleUniform,
+  segmentBezier,
   segmentCountOf,
 } from './core/spline-data.ts';
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
@@ -55,21 +66,6 @@ export type TangentSide = 'in' | 'out' | 'both';
 
 /** Module-private key for wrapping validated data without copying or re-checking. */
 const DATA: unique symbol = Symbol('SplineData');
-
-function checkOrder(order: unknown): number {
-  if (typeof order !== 'number' || !Number.isInteger(order) || order < 0) {
-    throw new RangeError(`order must be an integer ≥ 0, got ${describe(order)}`);
-  }
-  return order;
-}
-
-function outVector(out: Float64Array | undefined, length: number, name = 'out'): Float64Array {
-  if (out === undefined) return new Float64Array(length);
-  if (!(out instanceof Float64Array) || out.length < length) {
-    throw new TypeError(`${name} must be a Float64Array of length ≥ ${length}, got ${describe(out)}`);
-  }
-  return out;
-}
 
 let readData: (spline: HermiteSpline) => SplineData;
 
@@ -254,19 +250,7 @@ export class HermiteSpline {
     if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= segments) {
       throw new RangeError(`i must be an integer segment index in [0, ${segments - 1}], got ${describe(i)}`);
     }
-    const { dimension: d, points, inTangents, outTangents, knots } = data;
-    const o = outVector(out, 4 * d);
-    const next = i + 1 === data.count ? 0 : i + 1;
-    const h = knots[i + 1]! - knots[i]!;
-    for (let k = 0; k < d; k++) {
-      const p0 = points[i * d + k]!;
-      const p1 = points[next * d + k]!;
-      o[k] = p0;
-      o[d + k] = p0 + (h * outTangents[i * d + k]!) / 3;
-      o[2 * d + k] = p1 - (h * inTangents[next * d + k]!) / 3;
-      o[3 * d + k] = p1;
-    }
-    return o;
+    return segmentBezier(data, i, outVector(out, 4 * data.dimension));
   }
 
   /**
@@ -280,7 +264,7 @@ export class HermiteSpline {
       throw new RangeError(`i must be an integer segment index in [0, ${segments - 1}], got ${describe(i)}`);
     }
     const { dimension: d, points, inTangents, outTangents, knots } = data;
-    const next = i + 1 === data.count ? 0 : i + 1;
+    const next = nextIndex(i, data.count);
     const h = knots[i + 1]! - knots[i]!;
     const scaled = (v: Float64Array, j: number) => Array.from(v.subarray(j * d, j * d + d), (x) => h * x);
     return new HermiteSegment({

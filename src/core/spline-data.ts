@@ -8,6 +8,8 @@
  * (the rows of the Hermite matrix, eq. [5]). Those power coefficients are computed once per spline.
  * @module
  */
+import { nextIndex } from '../base/cyclic.ts';
+import { locateInterval } from '../math/search.ts';
 
 /** Flat, validated spline data. Every array is owned by the spline and never handed out. */
 export interface SplineData {
@@ -47,7 +49,7 @@ export function createSplineData(
   const segments = closed ? count : count - 1;
   const coefficients = new Float64Array(segments * dimension * 4);
   for (let s = 0; s < segments; s++) {
-    const next = s + 1 === count ? 0 : s + 1;
+    const next = nextIndex(s, count);
     const h = knots[s + 1]! - knots[s]!;
     for (let k = 0; k < dimension; k++) {
       const p0 = points[s * dimension + k]!;
@@ -73,15 +75,18 @@ export interface Location {
 }
 
 /**
- * Finds the interval of `u` in strictly increasing `knots` by binary search, O(log n). At an interior knot it returns
- * the interval that starts there; at the last knot the end of the last interval. Open (`closed` false): outside the
- * knots, the end intervals are extrapolated (t < 0 or t > 1); closed: u is wrapped into its period [u_0, u_N).
+ * Finds the interval of `u` in strictly increasing `knots` ({@link locateInterval}): at an interior knot the interval
+ * that starts there; at the last knot the end of the last interval. Open (`closed` false): outside the knots, the end
+ * intervals are extrapolated (t < 0 or t > 1); closed: u is wrapped into its period [u_0, u_N) first. `hint` (the
+ * previous call's segment, optional) only makes the search cheaper: O(1) when u lies in that segment or one of the
+ * next few, O(log n) at worst; the result is the same with or without it.
  */
 export function locateInKnots(
   knots: Float64Array,
   closed: boolean,
   u: number,
   out: Location = { segment: 0, t: 0 },
+  hint = -1,
 ): Location {
   const last = knots.length - 1;
   const u0 = knots[0]!;
@@ -91,16 +96,7 @@ export function locateInKnots(
     u = u0 + ((((u - u0) % period) + period) % period);
     if (u >= uN) u = u0;
   }
-  let lo = 0;
-  if (u >= uN) lo = last - 1;
-  else if (u > u0) {
-    let hi = last;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >>> 1;
-      if (knots[mid]! <= u) lo = mid;
-      else hi = mid;
-    }
-  }
+  const lo = locateInterval(knots, u, hint);
   out.segment = lo;
   out.t = (u - knots[lo]!) / (knots[lo + 1]! - knots[lo]!);
   return out;
@@ -111,37 +107,17 @@ export function locate(data: SplineData, u: number, out: Location = { segment: 0
   return locateInKnots(data.knots, data.closed, u, out);
 }
 
-/** Knot intervals a hinted search steps through one by one before it falls back to binary search. */
-const NEAR_STEPS = 4;
-
 /**
- * {@link locate} with a hint: the same segment and bit-identical t (the unique interval with u_s ≤ u < u_{s+1}, the
- * same end and wrapping conventions, the same t = (u − u_s)/h_s), found by stepping forward from `hint` (the
- * previous call's segment) when u lies at or after its start, and by binary search otherwise. For non-decreasing u
- * this is O(1) amortized per call (O(count + segments) for a sorted batch); never worse than O(log n) + 4 steps.
+ * {@link locate} with a hint, `hint` the previous call's segment: the same segment and bit-identical t (the unique
+ * interval with u_s ≤ u < u_{s+1}, the same end and wrapping conventions, the same t = (u − u_s)/h_s). The hinted
+ * segment and the next few are checked first, then binary search ({@link locateInterval}), so for non-decreasing u
+ * that moves by at most a few segments per call the cost is O(1) per call; never worse than O(log n) + 4 steps.
  */
 export function locateNear(data: SplineData, u: number, hint: number, out: Location): Location {
   const { knots } = data;
-  const last = knots.length - 1;
-  const u0 = knots[0]!;
-  const uN = knots[last]!;
-  if (!(u > u0 && u < uN) || !(hint >= 0 && hint < last) || !(knots[hint]! <= u)) {
-    return locateInKnots(knots, data.closed, u, out);
-  }
-  let lo = hint;
-  for (let step = 0; knots[lo + 1]! <= u; step++) {
-    if (step === NEAR_STEPS) {
-      // Far ahead: binary search in (lo, last), keeping knots[lo] ≤ u < knots[hi].
-      let hi = last;
-      while (hi - lo > 1) {
-        const mid = (lo + hi) >>> 1;
-        if (knots[mid]! <= u) lo = mid;
-        else hi = mid;
-      }
-      break;
-    }
-    lo++;
-  }
+  // Inside the domain no wrapping is needed: the search directly (one call less on the hot path of a batch).
+  if (data.closed && !(u >= knots[0]! && u <= knots[knots.length - 1]!)) return locateInKnots(knots, true, u, out);
+  const lo = locateInterval(knots, u, hint);
   out.segment = lo;
   out.t = (u - knots[lo]!) / (knots[lo + 1]! - knots[lo]!);
   return out;
@@ -164,7 +140,7 @@ export function evaluateSegment(
   if (order === 0) {
     if (t === 1) {
       // The end of a segment is its end point exactly, not c0 + c1 + c2 + c3 rounded: a closed curve closes exactly.
-      const next = segment + 1 === data.count ? 0 : segment + 1;
+      const next = nextIndex(segment, data.count);
       for (let k = 0; k < d; k++) out[offset + k] = data.points[next * d + k]!;
       return;
     }
@@ -187,6 +163,58 @@ export function evaluateSegment(
   } else {
     for (let k = 0; k < d; k++) out[offset + k] = 0;
   }
+}
+
+/**
+ * The jet of segment `segment` at local t: its first, second and third derivatives with respect to t (not u; divide
+ * by h, h², h³ for d/du), written to `jet` at `offset`, `offset + d` and `offset + 2d`. From the power coefficients by
+ * Horner: P′ = c1 + t·(2c2 + t·3c3), P″ = 2c2 + 6c3·t, P‴ = 6c3. For curvature, frames and directions, which need
+ * all three at once.
+ * @example
+ * ```ts
+ * const jet = new Float64Array(3 * data.dimension);
+ * segmentJet(data, 0, 0.5, jet); // [P′(½), P″(½), P‴] of segment 0
+ * ```
+ */
+export function segmentJet(data: SplineData, segment: number, t: number, jet: Float64Array, offset = 0): void {
+  const { dimension: d, coefficients: c } = data;
+  for (let k = 0, j = segment * d * 4; k < d; k++, j += 4) {
+    const c1 = c[j + 1]!;
+    const c2 = c[j + 2]!;
+    const c3 = c[j + 3]!;
+    jet[offset + k] = c1 + t * (2 * c2 + t * 3 * c3);
+    jet[offset + d + k] = 2 * c2 + 6 * c3 * t;
+    jet[offset + 2 * d + k] = 6 * c3;
+  }
+}
+
+/**
+ * Segment `segment` as its exact cubic Bézier control points [B0, B1, B2, B3], each `dimension` coordinates, written
+ * flat to `out` at `offset` (4·dimension numbers): B0 = p_i, B1 = p_i + h·out_i/3, B2 = p_{i+1} − h·in_{i+1}/3,
+ * B3 = p_{i+1}, with h = u_{i+1} − u_i (docs/formulas.md F2; R0 = h·out_i, R1 = h·in_{i+1} as in TechNote eq. [4]), so
+ * B1 = P0 + R0/3 and B2 = P1 − R1/3. The closing segment of a closed spline ends at p_0.
+ * Exact up to two roundings per control coordinate (the product and the quotient); the ends are the points
+ * themselves. This is the one Hermite → Bézier conversion of spline data: `HermiteSpline.segmentBezier`, `drawTo`
+ * and through it `toSVGPath` all give these doubles.
+ * @example
+ * ```ts
+ * segmentBezier(dataOf(new HermiteSpline({ points: [[0, 0], [3, 0]], tangents: [[3, 3], [3, -3]] })), 0,
+ *   new Float64Array(8)); // [0, 0, 1, 1, 2, 1, 3, 0]
+ * ```
+ */
+export function segmentBezier(data: SplineData, segment: number, out: Float64Array, offset = 0): Float64Array {
+  const { dimension: d, points, inTangents, outTangents, knots } = data;
+  const next = nextIndex(segment, data.count);
+  const h = knots[segment + 1]! - knots[segment]!;
+  for (let k = 0; k < d; k++) {
+    const p0 = points[segment * d + k]!;
+    const p1 = points[next * d + k]!;
+    out[offset + k] = p0;
+    out[offset + d + k] = p0 + (h * outTangents[segment * d + k]!) / 3;
+    out[offset + 2 * d + k] = p1 - (h * inTangents[next * d + k]!) / 3;
+    out[offset + 3 * d + k] = p1;
+  }
+  return out;
 }
 
 const scratch: Location = { segment: 0, t: 0 };
@@ -269,7 +297,7 @@ export function sampleAt(data: SplineData, us: ArrayLike<number>, order: number,
         for (let k = 0, i = base; k < d; k++, i += 4)
           out[o + k] = (c[i + 1]! + t * (2 * c[i + 2]! + t * 3 * c[i + 3]!)) / h;
       } else if (t === 1) {
-        const next = segment + 1 === data.count ? 0 : segment + 1;
+        const next = nextIndex(segment, data.count);
         for (let k = 0; k < d; k++) out[o + k] = points[next * d + k]!;
       } else {
         for (let k = 0, i = base; k < d; k++, i += 4)
