@@ -6,6 +6,7 @@
  * document functions and `splineFromJSON` live in `json-document.ts`.
  * @module
  */
+import { nextIndex } from '../base/cyclic.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import {
   HermiteJSONRangeError,
@@ -195,7 +196,7 @@ function checkFinite(reader: JSONReader, path: string, s: Omit<SplineData, 'coef
     if (!Number.isFinite(h)) {
       throw reader.rangeError(indexPath(keyPath(path, 'knots'), i + 1), `− knots[${i}] overflows to ${h}`);
     }
-    const next = i + 1 === count ? 0 : i + 1;
+    const next = nextIndex(i, count);
     for (let k = 0; k < d; k++) {
       const p0 = points[i * d + k]!;
       const p1 = points[next * d + k]!;

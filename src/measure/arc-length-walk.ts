@@ -11,6 +11,7 @@
  * @module
  */
 import type { SplineData } from '../core/spline-data.ts';
+import { locateInterval } from '../math/search.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
 import { Cursor, solveLength } from './arc-length-solve.ts';
 
@@ -20,9 +21,6 @@ export const TABLE_SHARE = 0.5;
 export const PARTIAL_SHARE = 0.25;
 /** See {@link TABLE_SHARE}. */
 export const SOLVE_SHARE = 0.25;
-
-/** Segments a forward seek steps through one by one before it falls back to binary search. */
-const NEAR_STEPS = 4;
 
 /**
  * A walk over one spline's memoized arc-length table (`cumulative`, within TABLE_SHARE·a of s(u_i)) with one
@@ -86,23 +84,10 @@ export class LengthWalk {
       return this;
     }
     if (s >= c[segments]!) return this.seekEnd();
-    // The last segment whose start is ≤ s (s < L, so at most segments − 1): c[lo] ≤ s < c[hi].
+    // The last segment whose start is ≤ s (0 < s < L, so at most segments − 1; the last of a run of equal entries),
+    // found from the current segment forward when s lies at or after its start.
     const cursor = this.#cursor;
-    let lo = cursor.segment;
-    let hi = segments;
-    if (c[lo]! <= s) {
-      for (let step = 0; step < NEAR_STEPS && c[lo + 1]! <= s; step++) lo++;
-    } else {
-      hi = lo;
-      lo = 0;
-    }
-    if (c[lo + 1]! <= s) {
-      while (hi - lo > 1) {
-        const mid = (lo + hi) >>> 1;
-        if (c[mid]! <= s) lo = mid;
-        else hi = mid;
-      }
-    }
+    const lo = locateInterval(c, s, cursor.segment);
     if (lo !== cursor.segment) cursor.reset(lo);
     this.segment = lo;
     this.t = solveLength(cursor, s - c[lo]!, this.tolerance);

@@ -20,7 +20,7 @@
  * @module
  */
 import { DEFAULT_ACCURACY } from '../base/constants.ts';
-import { describe, finiteNumber } from '../base/validate.ts';
+import { checkOutVector, describe, finiteNumber } from '../base/validate.ts';
 import { evaluateSegment, locate, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { integrateSpeed } from './arc-length-quadrature.ts';
 import { speedSplits } from './arc-length-speed.ts';
@@ -55,13 +55,6 @@ function checkLocal(t: unknown, name: string): void {
   if (!(finiteNumber(t, name) >= 0 && (t as number) <= 1)) {
     throw new RangeError(`${name} must be in [0, 1], got ${describe(t)}`);
   }
-}
-
-function checkOut(out: unknown, length: number): Float64Array {
-  if (!(out instanceof Float64Array) || out.length < length) {
-    throw new TypeError(`out must be a Float64Array of length ≥ ${length}, got ${describe(out)}`);
-  }
-  return out;
 }
 
 function buildTable(data: SplineData, accuracy: number): ArcLengthTable {
@@ -267,7 +260,7 @@ export function pointAtLength(
   out: Float64Array,
   accuracy: number = DEFAULT_ACCURACY,
 ): Float64Array {
-  checkOut(out, data.dimension);
+  checkOutVector(out, data.dimension);
   finiteNumber(s, 's');
   beginLengthWalk(data, checkAccuracy(accuracy)).seek(s);
   evaluateSegment(data, walk.segment, walk.t, 0, out);
@@ -309,10 +302,8 @@ export function sampleByLength(
     throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
   }
   const d = data.dimension;
-  checkOut(out, count * d);
-  if (parameters !== undefined && (!(parameters instanceof Float64Array) || parameters.length < count)) {
-    throw new TypeError(`parameters must be a Float64Array of length ≥ ${count}, got ${describe(parameters)}`);
-  }
+  checkOutVector(out, count * d);
+  if (parameters !== undefined) checkOutVector(parameters, count, 'parameters');
   beginLengthWalk(data, checkAccuracy(accuracy));
   const total = walk.total;
   for (let j = 0; j < count; j++) {

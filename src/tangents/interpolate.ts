@@ -6,6 +6,7 @@
 
 import { nextIndex } from '../base/cyclic.ts';
 import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from '../base/validate.ts';
+import { norm } from '../math/vector.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './index.ts';
 import type { ResolvedEnds, Tangents } from './types.ts';
 
@@ -54,17 +55,12 @@ export function alphaKnots(points: Float64Array, dimension: number, alpha: numbe
   const n = points.length / dimension;
   const segments = closed ? n : n - 1;
   const knots = new Float64Array(segments + 1);
+  const chord = new Float64Array(dimension);
   for (let s = 0; s < segments; s++) {
     const next = nextIndex(s, n);
+    for (let k = 0; k < dimension; k++) chord[k] = points[next * dimension + k]! - points[s * dimension + k]!;
     // Scaled Euclidean norm, so that tiny differences do not underflow to a zero distance.
-    let scale = 0;
-    for (let k = 0; k < dimension; k++)
-      scale = Math.max(scale, Math.abs(points[next * dimension + k]! - points[s * dimension + k]!));
-    let sq = 0;
-    if (scale > 0)
-      for (let k = 0; k < dimension; k++)
-        sq += ((points[next * dimension + k]! - points[s * dimension + k]!) / scale) ** 2;
-    const distance = scale * Math.sqrt(sq);
+    const distance = norm(chord, 0, dimension);
     knots[s + 1] = knots[s]! + (alpha === 0 ? 1 : distance ** alpha);
     if (alpha > 0 && !(knots[s + 1]! > knots[s]!)) {
       const why = distance === 0 ? 'coincide' : `are too close (distance ${distance})`;

@@ -5,6 +5,7 @@
  * formula at a knot (and, for monotone, its own default ends).
  * @module
  */
+import { nextIndex, previousIndex } from '../base/cyclic.ts';
 import { describe, oneOf } from '../base/validate.ts';
 import { fillLocalEnds } from './ends.ts';
 import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
@@ -75,7 +76,7 @@ export function chords(problem: TangentProblem): Chords {
   const slope = new Float64Array(segments * d);
   for (let i = 0; i < segments; i++) {
     h[i] = knots[i + 1]! - knots[i]!;
-    const next = ((i + 1) % n) * d;
+    const next = nextIndex(i, n) * d;
     for (let k = 0; k < d; k++) slope[i * d + k] = (points[next + k]! - points[i * d + k]!) / h[i]!;
   }
   return { h, slope };
@@ -90,7 +91,7 @@ export function chords(problem: TangentProblem): Chords {
  */
 export function eachInteriorKnot(problem: TangentProblem, knot: (i: number, prev: number) => void): void {
   const segments = problem.closed ? problem.count : problem.count - 1;
-  for (let i = problem.closed ? 0 : 1; i < segments; i++) knot(i, i === 0 ? segments - 1 : i - 1);
+  for (let i = problem.closed ? 0 : 1; i < segments; i++) knot(i, previousIndex(i, segments));
 }
 
 /**
