@@ -8,18 +8,21 @@ const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
  * when three tests ran past vitest's 5 s default (issue 11). Each test's CPU time alone was measured on the 2-core
  * development machine (one worker, `--no-file-parallelism`, `process.cpuUsage()` around every test; two runs):
  * - `unit`: every test takes ≤ 1.1 s; the slowest are segmentToQuadratics' exact bound (test/core/segment.test.ts)
- *   and locateNear (test/core/spline-data.test.ts) at 0.8–1.1 s, then 0.85 s and less. 30 s is a margin of ≥ 27×, so
- *   a worker that gets a third of a core (two CPU-bound processes beside two vitest workers) passes with 9× to spare.
+ *   and locateNear (test/core/spline-data.test.ts) at 0.8–1.1 s, then 0.85 s and less. 60 s is a margin of ≥ 54×.
+ *   In a full `npm test` beside two CPU-bound processes, with other work on the machine (load ≈ 9 on 2 cores), the
+ *   slowest took 6.7 s: still 9× below the limit.
  * - `heavy` (`*.heavy.test.ts`: the arc-length stress test, the JSON and SVG fuzzers, nearest on long splines; each
- *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.2 s. 120 s is ≥ 28×.
+ *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.2 s alone and 25 s in that
+ *   busy run. 300 s is a margin of ≥ 70× over its time alone and 12× over the busy run.
  * Hooks get the same limits (no unit or heavy hook does real work). `npm test` runs all three projects.
  */
-const UNIT_TIMEOUT = 30_000;
-const HEAVY_TIMEOUT = 120_000;
+const UNIT_TIMEOUT = 60_000;
+const HEAVY_TIMEOUT = 300_000;
 /**
  * The browser tests wait on Chromium and a preview server, so their time is wall time: the slowest e2e test (a 3-D
- * sweep render in e2e/sweep3d.e2e.test.ts) took 15.5 s in a full `npm test` on the 2-core machine at load ≈ 11. 120 s
- * per test (240 s for the hooks, which build the app and launch Chromium) leaves ≥ 7× on such a machine.
+ * sweep render in e2e/sweep3d.e2e.test.ts) took 15.5 s in a full `npm test` on the 2-core machine at load ≈ 11, and
+ * 25.7 s beside two CPU-bound processes. 120 s per test (240 s for the hooks, which build the app and launch
+ * Chromium) leaves ≥ 4.6× on such a machine.
  */
 const E2E_TIMEOUT = 120_000;
 

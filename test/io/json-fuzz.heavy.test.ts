@@ -3,9 +3,9 @@
 // again) or the documented errors: HermiteJSONTypeError / HermiteJSONRangeError whose message starts with their
 // `path` (or the root's name), and HermiteJSONSyntaxError for text that is not JSON. Anything else fails, with the
 // seed and the input.
-// Heavy (vite.config.ts): measured alone, one worker, CPU time, the 10⁴ inputs take 1.4–1.7 s (8.7 s on the busy
-// 2-core machine of issue 11) and the valid documents 0.25–0.4 s; the heavy project's 120 s timeout is a margin of
-// ≥ 70×.
+// Heavy: measured alone (one worker, CPU time) the 10⁴ inputs take 1.4–1.7 s (8.7 s on the busy 2-core machine of
+// issue 11) and the valid documents 0.25–0.4 s; the heavy project's timeout in vite.config.ts is set with a margin
+// over the slowest heavy test.
 import { describe, expect, test } from 'vitest';
 import { documentToJSON, type HermiteDocument, parseDocument, splineFromJSON } from '../../src/hermite-document.ts';
 import { splineToJSON } from '../../src/io/json.ts';

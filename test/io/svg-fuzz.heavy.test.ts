@@ -1,8 +1,8 @@
 // Fuzzing fromSVGPath: 10⁴ random and mutated strings. The only allowed outcomes are an array of valid splines with
 // finite data, or the documented errors (SyntaxError for malformed data, RangeError for limits and out-of-range
 // values), each starting with "fromSVGPath:" and giving a character offset. Anything else fails with the input.
-// Heavy (vite.config.ts): measured alone, one worker, CPU time, the 10⁴ strings take 0.9–1.1 s and the valid paths
-// 0.3 s; the heavy project's 120 s timeout is a margin of ≥ 100×.
+// Heavy: measured alone (one worker, CPU time) the 10⁴ strings take 0.9–1.1 s and the valid paths 0.3 s; the heavy
+// project's timeout in vite.config.ts is set with a margin over the slowest heavy test.
 import { describe, expect, test } from 'vitest';
 import { toSVGPath } from '../../src/io/svg-write.ts';
 import { dataOf, fromSVGPath, HermiteSpline } from '../../src/spline.ts';

@@ -1,8 +1,8 @@
 // The culling behind nearest (control-hull piece boxes, Morton-ordered box tree) never changes the answer: seeded
 // random splines with many segments, compared with brute force over all segments.
-// Heavy (vite.config.ts): measured alone, one worker, CPU time, the random long splines take 0.7–1.1 s and the
-// 300-query benchmark case 1.2–1.3 s (5–11 s on the busy 2-core machine of issue 11); the heavy project's 120 s
-// timeout is a margin of ≥ 90×.
+// Heavy: measured alone (one worker, CPU time) the random long splines take 0.7–1.1 s and the 300-query benchmark
+// case 1.2–1.3 s (5–11 s on the busy 2-core machine of issue 11); the heavy project's timeout in vite.config.ts is
+// set with a margin over the slowest heavy test.
 import { describe, expect, test } from 'vitest';
 import { HermiteSpline } from '../../src/index.ts';
 import { type NearestResult, nearest } from '../../src/measure/nearest.ts';
