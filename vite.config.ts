@@ -6,14 +6,15 @@ const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
 /**
  * Timeouts. No test's verdict may depend on machine speed: a fresh clone's `npm test` failed on a busy 2-core machine
  * when three tests ran past vitest's 5 s default (issue 11). Each test's CPU time alone was measured on the 2-core
- * development machine (one worker, `--no-file-parallelism`, `process.cpuUsage()` around every test; two runs):
- * - `unit`: every test takes ≤ 1.1 s; the slowest are segmentToQuadratics' exact bound (test/core/segment.test.ts)
- *   and locateNear (test/core/spline-data.test.ts) at 0.8–1.1 s, then 0.85 s and less. 60 s is a margin of ≥ 54×.
- *   In a full `npm test` beside two CPU-bound processes, with other work on the machine (load ≈ 9 on 2 cores), the
- *   slowest took 6.7 s: still 9× below the limit.
+ * development machine (one worker, `--no-file-parallelism`, `process.cpuUsage()` around every test; three runs,
+ * the last on main after the merges):
+ * - `unit`: every test takes ≤ 1.5 s. The slowest is segmentToQuadratics' exact bound (test/core/segment.test.ts,
+ *   0.9–1.5 s across runs); locateNear, locateInterval, the track JSON round trip and affineData take about 1 s, the
+ *   rest ≤ 0.85 s. 60 s is a margin of ≥ 40×. In a full `npm test` beside two
+ *   CPU-bound processes, with other work on the machine (load ≈ 9 on 2 cores), the slowest took 6.7 s: 9× below.
  * - `heavy` (`*.heavy.test.ts`: the arc-length stress test, the JSON and SVG fuzzers, nearest on long splines; each
- *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.2 s alone and 25 s in that
- *   busy run. 300 s is a margin of ≥ 70× over its time alone and 12× over the busy run.
+ *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.6 s alone and 25 s in that
+ *   busy run. 300 s is a margin of ≥ 65× over its time alone and 12× over the busy run.
  * Hooks get the same limits (no unit or heavy hook does real work). `npm test` runs all three projects.
  */
 const UNIT_TIMEOUT = 60_000;

@@ -253,7 +253,7 @@ describe('segmentToQuadratics (F18)', () => {
     .tuple(segments, fc.double({ min: 1, max: 2000, noNaN: true }))
     .filter(([{ dim, g }]) => maxAbs(g) > 1e-100 && bezierD3Norm(g, dim) > 1e-3 * maxAbs(g));
 
-  // One of the two slowest unit tests, 0.9–1.1 s of CPU alone: the unit timeout in vite.config.ts is set from them.
+  // The slowest unit test, 0.9–1.5 s of CPU alone across runs: the unit timeout in vite.config.ts is set from it.
   it('the bound is exact: sampled |C − Q| (2000 samples per piece + golden-section refinement) reaches it within 1e-9 relative, ≤ tolerance', () => {
     fc.assert(
       fc.property(cases, ([{ dim, g }, ratio]) => {

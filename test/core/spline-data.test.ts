@@ -6,7 +6,7 @@ import { CURVATURE_SPLINES, degenerateSpline, shuffled, sortedParameters } from 
 import { rng, SEED, withSeed } from '../support/rng.ts';
 
 describe('locateNear', () => {
-  // One of the two slowest unit tests, 0.8–1.1 s of CPU alone: the unit timeout in vite.config.ts is set from them.
+  // One of the slowest unit tests, 0.8–1.1 s of CPU alone (vite.config.ts sets the unit timeout from them).
   it('gives locate’s segment and t bit for bit, from any hint (valid or not)', () => {
     const r = rng(SEED ^ 0x51ed);
     withSeed(SEED, () => {

@@ -4,7 +4,7 @@
  * random sub-interval at five accuracies from 1e-13 to 1e-3 of its length: 25,000 (segment, accuracy) pairs, none
  * may miss. The reference is independent of the library's quadrature (test/support/reference-length.ts): GL-20 on a
  * geometric grading (50 halvings) towards both ends of every piece, split at the minima of |P′|.
- * Heavy: measured alone (one worker) it takes 4.0–4.2 s of CPU time (15–20 s on the busy 2-core machine of issue 11,
+ * Heavy: measured alone (one worker) it takes 4.0–4.6 s of CPU time (15–20 s on the busy 2-core machine of issue 11,
  * 25 s in `npm test` beside two CPU-bound processes), the slowest test of the suite: the heavy project's timeout in
  * vite.config.ts is set from it.
  */
