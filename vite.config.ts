@@ -10,8 +10,8 @@ const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
  * the last on main after the merges):
  * - `unit`: every test takes ≤ 1.5 s. The slowest is segmentToQuadratics' exact bound (test/core/segment.test.ts,
  *   0.9–1.5 s across runs); locateNear, locateInterval, the track JSON round trip and affineData take about 1 s, the
- *   rest ≤ 0.85 s. 60 s is a margin of ≥ 40×. In a full `npm test` beside two
- *   CPU-bound processes, with other work on the machine (load ≈ 9 on 2 cores), the slowest took 6.7 s: 9× below.
+ *   rest ≤ 0.85 s. 60 s is a margin of ≥ 40×. In a full `npm test` beside two CPU-bound processes, with other work
+ *   on the machine (load ≈ 9 on 2 cores), the slowest took 6.7 s: 9× below.
  * - `heavy` (`*.heavy.test.ts`: the arc-length stress test, the JSON and SVG fuzzers, nearest on long splines; each
  *   file states its times): the slowest is the 25,000-pair arc-length stress test at 4.0–4.6 s alone and 25 s in that
  *   busy run. 300 s is a margin of ≥ 65× over its time alone and 12× over the busy run.
