@@ -6,8 +6,8 @@
  * places stops on the curve, greedily: from each stop a, the next stop is the farthest b (by bisection, to 2⁻⁴⁰ of the
  * run) whose chord error max_{x∈[a,b]} |f(x) − chord(x)| is at most the tolerance. That error is computed exactly,
  * not sampled: on each smooth piece of f (between the images of key times, `wrap.ts`) the extrema of f − chord are
- * where f′ equals the chord slope, a quadratic in the segment parameter (in τ for Hermite segments, in u for weighted
- * ones, where the condition is Y′(u) = slope·h·X′(u)), solved in closed form (`math/poly-roots.ts`), plus the piece
+ * where f′ equals the chord slope, a quadratic in the segment parameter (in t = τ/h for Hermite segments, where the
+ * condition is x′(t) = slope·h on the engine's power form, in u for weighted ones, where it is Y′(u) = slope·h·X′(u)), solved in closed form (`math/poly-roots.ts`), plus the piece
  * ends. So the returned `maxError` is a proof (up to rounding of the cubic's evaluation, ~1e-15 relative), and it is
  * re-verified after the stops are rounded to the decimals written. Jumps (step segments, loop seams) become two stops
  * at the same input; exactly at that input CSS takes the later stop, which may differ from the track's value for that
@@ -24,7 +24,7 @@
 import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import { solveQuadratic } from '../math/poly-roots.ts';
 import { KeyframeTrack, trackData } from './keyframe-track.ts';
-import { evaluateSegment, locateSegment, type TrackData } from './track-eval.ts';
+import { createCursor, evaluateSegment, locateSegment, type TrackData } from './track-eval.ts';
 import { type WrapLocation, wrapTime } from './wrap.ts';
 
 /** The default `linear()` tolerance in output units: 1/1000 of a 0 → 1 easing, under a pixel of a 1000-px move. */
@@ -117,7 +117,7 @@ function breakpoints(data: TrackData): number[] {
 function buildPieces(data: TrackData): Piece[] {
   const xs = breakpoints(data);
   const loc: WrapLocation = { how: 0, time: 0, sign: 1, cycles: 0, delta: 0 };
-  const cursor = { segment: 0 };
+  const cursor = createCursor();
   const { times, values, count: n } = data;
   const pieces: Piece[] = [];
   for (let i = 0; i + 1 < xs.length; i++) {
@@ -160,7 +160,7 @@ function pieceValue(data: TrackData, p: Piece, x: number): number {
 function criticalPoints(data: TrackData, p: Piece, slope: number, lo: number, hi: number, visit: (x: number) => void) {
   if (p.segment < 0) return;
   const s = p.segment;
-  const { times, values, coefficients: c } = data;
+  const { times, values } = data;
   const ts = times[s]!;
   const h = times[s + 1]! - ts;
   const target = p.sigma * slope;
@@ -190,10 +190,22 @@ function criticalPoints(data: TrackData, p: Piece, slope: number, lo: number, hi
     }
     return;
   }
+  if (data.interpolation[s] === 1) {
+    // A line, f′ = δ: f − chord has no interior extremum; when δ equals the slope exactly the equation is 0 = 0,
+    // whose single root τ = 0 is a piece end.
+    const count = solveQuadratic(roots, (values[s + 1]! - values[s]!) / h - target, 0, 0);
+    for (let r = 0; r < count; r++) {
+      const x = toX(ts + roots[r]!);
+      if (x > lo && x < hi) visit(x);
+    }
+    return;
+  }
+  // Hermite: the engine's power form in t = τ/h, dx/dt = c1 + 2c2·t + 3c3·t² = slope·h.
+  const c = data.spline.coefficients;
   const o = 4 * s;
-  const count = solveQuadratic(roots, c[o + 1]! - target, 2 * c[o + 2]!, 3 * c[o + 3]!);
+  const count = solveQuadratic(roots, c[o + 1]! - target * h, 2 * c[o + 2]!, 3 * c[o + 3]!);
   for (let r = 0; r < count; r++) {
-    const x = toX(ts + roots[r]!);
+    const x = toX(ts + h * roots[r]!);
     if (x > lo && x < hi) visit(x);
   }
 }

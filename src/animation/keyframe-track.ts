@@ -1,13 +1,22 @@
 /**
  * `KeyframeTrack`: an animated value as a piecewise cubic Hermite function of time, with per-key tangent modes,
- * per-key interpolation and wrap modes. A facade over `track-eval.ts`; the tangent rules are in `tangent-modes.ts`
- * (vectors) and `quaternion.ts` (rotations), the options in `track-options.ts`.
+ * per-key interpolation and wrap modes. A facade over `track-eval.ts`, which evaluates it through the spline engine of
+ * `HermiteSpline` (`core/spline-data.ts`); the tangent rules are in `tangent-modes.ts` (vectors) and `quaternion.ts`
+ * (rotations), the options in `track-options.ts`.
  * @module
  */
 import { describe, finiteNumber } from '../base/validate.ts';
 import { resolveRotationTangents } from './quaternion.ts';
 import { resolveVectorTangents } from './tangent-modes.ts';
-import { createTrackData, evaluateTrack, locateSegment, type TrackCursor, type TrackData } from './track-eval.ts';
+import {
+  createCursor,
+  createTrackData,
+  evaluateSegment,
+  evaluateTrack,
+  locateSegment,
+  type TrackCursor,
+  type TrackData,
+} from './track-eval.ts';
 import { parseTrackJSON, type TrackJSON, trackToJSON } from './track-json.ts';
 import {
   INTERPOLATIONS,
@@ -64,13 +73,16 @@ function checkTime(time: unknown, name = 'time'): number {
  */
 export class KeyframeTrack {
   readonly #data: TrackData;
-  readonly #cursor: TrackCursor = { segment: 0 };
-  // The playback cache of a 1-D vector track: the cursor's segment [#lo, #hi) and its power coefficients in
-  // τ = time − #lo, copied from TrackData.coefficients by #cache. Plain double fields (always doubles, so the hidden
-  // class and field representation never change): a call inside the segment reads no array. #lo = #hi = NaN (every
-  // check fails) for other tracks, one-key tracks and weighted segments.
+  readonly #cursor: TrackCursor = createCursor();
+  // The playback cache of a 1-D vector track: the cursor's segment, as its start #lo, the divisor #h of the local
+  // parameter t = (time − #lo)/#h, the bound #end (the segment is [#lo, t_{s+1}) exactly where 0 ≤ t < #end) and the
+  // power coefficients in t, filled by #cache. A Hermite segment has the engine's t and coefficients (#h = h, #end = 1,
+  // `TrackData.spline`), a linear or step one t = τ = time − #lo (#h = 1, #end = h) and x_s + τ·δ. Plain double fields
+  // (always doubles, so the hidden class and field representation never change): a call inside the segment reads no
+  // array. #lo = #h = #end = NaN (every check fails) for other tracks, one-key tracks and weighted segments.
   #lo = Number.NaN;
-  #hi = Number.NaN;
+  #h = Number.NaN;
+  #end = Number.NaN;
   #c0 = 0.5;
   #c1 = 0.5;
   #c2 = 0.5;
@@ -208,23 +220,19 @@ export class KeyframeTrack {
   /**
    * The value at `time` (seconds, any finite number; outside the keys the wrap modes apply). Rotations are unit
    * quaternions. Exact up to rounding: a few ulps of the values' scale for Hermite segments, and every key time gives
-   * its key's value exactly. On a 1-D track, a call in the polynomial segment of the previous call costs one range
-   * check and one Horner form in τ = time − t_k (c0 + τ(c1 + τ(c2 + τc3)), no division); the result does not depend
-   * on the call order.
+   * its key's value exactly. On a 1-D track, a call in the Hermite, linear or step segment of the previous call costs
+   * one division t = (time − t_k)/h, a range check and one Horner form c0 + t(c1 + t(c2 + t·c3)); the result does not
+   * depend on the call order.
    */
   value(time: number, out?: Float64Array): Float64Array {
-    // Playback fast path of a 1-D track (same arithmetic as evaluateTrack, so bit-identical): while `time` stays in
-    // the polynomial segment of the last call, one range check and one Horner form in τ = time − t_s.
-    if (
-      typeof time === 'number' &&
-      time >= this.#lo &&
-      time < this.#hi &&
-      out instanceof Float64Array &&
-      out.length > 0
-    ) {
-      const tau = time - this.#lo;
-      out[0] = this.#c0 + tau * (this.#c1 + tau * (this.#c2 + tau * this.#c3));
-      return out;
+    // Playback fast path of a 1-D track (the arithmetic of evaluateTrack, so bit-identical): while `time` stays in the
+    // segment of the last call, the local t, one range check and one Horner form.
+    if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
+      const t = (time - this.#lo) / this.#h;
+      if (t >= 0 && t < this.#end) {
+        out[0] = this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+        return out;
+      }
     }
     return this.#value(time, out);
   }
@@ -233,25 +241,12 @@ export class KeyframeTrack {
     const d = this.#data;
     const o = outVector(out, d.dimension);
     const times = d.times;
-    // Fast path (same arithmetic as evaluateTrack, so bit-identical): a vector track inside its keys on a Hermite
-    // segment is one Horner form per coordinate.
-    if (
-      d.kind === 'vector' &&
-      typeof time === 'number' &&
-      time >= times[0]! &&
-      time < times[d.count - 1]! &&
-      d.segmentKind[0] !== undefined
-    ) {
+    // Fast path (what evaluateTrack does there, so bit-identical): a vector track inside its keys skips the wrap modes.
+    if (d.kind === 'vector' && typeof time === 'number' && time >= times[0]! && time < times[d.count - 1]!) {
       const s = locateSegment(d, this.#cursor, time);
       this.#cache(s);
-      if (d.segmentKind[s] === 0) {
-        const c = d.coefficients;
-        const tau = time - times[s]!;
-        for (let j = 0, k = s * d.dimension * 4; j < d.dimension; j++, k += 4) {
-          o[j] = c[k]! + tau * (c[k + 1]! + tau * (c[k + 2]! + tau * c[k + 3]!));
-        }
-        return o;
-      }
+      evaluateSegment(d, s, time, 0, o);
+      return o;
     }
     return evaluateTrack(d, this.#cursor, checkTime(time), 0, o);
   }
@@ -261,17 +256,13 @@ export class KeyframeTrack {
    * at the last key, the one that ends there. Clamped ends give 0; ping-pong flips its sign on reversed cycles.
    */
   velocity(time: number, out?: Float64Array): Float64Array {
-    // The playback fast path of `value`, differentiated (the arithmetic of evaluateSegment, so bit-identical).
-    if (
-      typeof time === 'number' &&
-      time >= this.#lo &&
-      time < this.#hi &&
-      out instanceof Float64Array &&
-      out.length > 0
-    ) {
-      const tau = time - this.#lo;
-      out[0] = this.#c1 + tau * (2 * this.#c2 + 3 * this.#c3 * tau);
-      return out;
+    // The playback fast path of `value`, differentiated (the engine's order-1 form, so bit-identical).
+    if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
+      const t = (time - this.#lo) / this.#h;
+      if (t >= 0 && t < this.#end) {
+        out[0] = (this.#c1 + t * (2 * this.#c2 + t * 3 * this.#c3)) / this.#h;
+        return out;
+      }
     }
     return this.#evaluate(time, 1, out);
   }
@@ -287,18 +278,34 @@ export class KeyframeTrack {
     return o;
   }
 
-  /** Loads segment s of a 1-D vector track into the playback cache (a no-op for other tracks). */
+  /**
+   * Loads segment s of a 1-D vector track into the playback cache (a no-op for other tracks). The forms are those of
+   * `evaluateSegment` inside the segment: the engine's t and coefficients for Hermite, and for linear and step
+   * x_s + τ(δ + τ(0 + τ·0)) = x_s + τ·δ (τ ≥ 0, δ without −0, `straightInto`).
+   */
   #cache(s: number): void {
     const d = this.#data;
     if (d.kind !== 'vector' || d.dimension !== 1 || d.count < 2) return;
+    const lo = d.times[s]!;
+    const h = d.times[s + 1]! - lo;
+    const interp = d.interpolation[s]!;
     const polynomial = d.segmentKind[s] === 0;
-    const c = d.coefficients;
-    this.#lo = polynomial ? d.times[s]! : Number.NaN;
-    this.#hi = polynomial ? d.times[s + 1]! : Number.NaN;
-    this.#c0 = c[4 * s]!;
-    this.#c1 = c[4 * s + 1]!;
-    this.#c2 = c[4 * s + 2]!;
-    this.#c3 = c[4 * s + 3]!;
+    this.#lo = polynomial ? lo : Number.NaN;
+    this.#h = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
+    this.#end = polynomial ? (interp === 0 ? 1 : h) : Number.NaN;
+    if (interp === 0) {
+      const c = d.spline.coefficients;
+      this.#c0 = c[4 * s]!;
+      this.#c1 = c[4 * s + 1]!;
+      this.#c2 = c[4 * s + 2]!;
+      this.#c3 = c[4 * s + 3]!;
+    } else {
+      const x0 = d.values[s]!;
+      this.#c0 = x0;
+      this.#c1 = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
+      this.#c2 = 0;
+      this.#c3 = 0;
+    }
   }
 
   /**
@@ -307,9 +314,9 @@ export class KeyframeTrack {
    * @throws RangeError when the track is not 1-D.
    */
   valueScalar(time: number): number {
-    if (typeof time === 'number' && time >= this.#lo && time < this.#hi) {
-      const tau = time - this.#lo;
-      return this.#c0 + tau * (this.#c1 + tau * (this.#c2 + tau * this.#c3));
+    if (typeof time === 'number') {
+      const t = (time - this.#lo) / this.#h;
+      if (t >= 0 && t < this.#end) return this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
     }
     return this.#valueScalar(time);
   }

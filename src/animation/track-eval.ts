@@ -1,22 +1,43 @@
 /**
  * The flat data of a keyframe track and the pure functions that evaluate it. `KeyframeTrack` is a facade over these.
  *
- * Segment k spans [t_k, t_{k+1}], h = t_{k+1} − t_k, τ = t − t_k. Cubic Hermite segments (formulas.md F1, F4) are
- * stored as power coefficients in τ, per coordinate: c0 = x_k, c1 = m⁺_k, c2 = (3δ − 2m⁺_k − m⁻_{k+1})/h,
- * c3 = (m⁺_k + m⁻_{k+1} − 2δ)/h², δ = (x_{k+1} − x_k)/h; linear segments have c1 = δ, step segments c0 only. Weighted
- * segments (either key `'weighted'`) are evaluated by `weighted.ts`; `'linear'` rotation segments by slerp.
- * At an interior key t_k a segment starts (segment k is used); at the last key the last segment ends, and every key
- * reads back its own value exactly (step segments included, as in glTF).
+ * A track is evaluated by the spline engine behind `HermiteSpline` (`core/spline-data.ts`, docs/architecture.md §2):
+ * its {@link TrackData.spline} is an open spline whose knots are the key times, whose points are the values and whose
+ * in/out tangents are the keys' tangents d(value)/d(time). So segment k spans [t_k, t_{k+1}], h = t_{k+1} − t_k, and a
+ * time is located by the engine's knot search (`locateNear`, hinted by the cursor), which gives the local
+ * t = (time − t_k)/h. Cubic Hermite segments (formulas.md F1, F4) are the engine's power form in t,
+ * c0 + t(c1 + t(c2 + t·c3)) with c1 = h·m⁺_k, c2 = 3(x_{k+1} − x_k) − 2c1 − h·m⁻_{k+1}, c3 = 2(x_k − x_{k+1}) + c1 +
+ * h·m⁻_{k+1} (`evaluateSegment` of the engine; derivatives divided by h^order, so per second). What is the track's own
+ * is layered over that engine here:
+ * - per-key interpolation: `'linear'` segments are x_k + τ·δ with τ = time − t_k and δ = (x_{k+1} − x_k)/h (slerp for
+ *   rotations, `quaternion.ts`), `'step'` segments hold x_k; weighted segments (either key `'weighted'`) are Bézier
+ *   segments with weighted time handles (`weighted.ts`, formulas.md F16);
+ * - rotations: the R⁴ Hermite curve of the quaternions, normalized with its derivatives (`normalizeCurve`);
+ * - wrap modes outside the keys (`wrap.ts`), and the one-sided end values and velocities they extrapolate from;
+ * - exact keys: at an interior key t_k a segment starts (segment k is used); at the last key the last segment ends,
+ *   and every key reads back its own value exactly (step segments included, as in glTF); the velocity at the end of a
+ *   Hermite segment is the key's in-tangent exactly.
  * @module
  */
+import {
+  createSplineData,
+  type Location,
+  locateNear,
+  type SplineData,
+  evaluateSegment as splineSegment,
+} from '../core/spline-data.ts';
 import { normalizeCurve, quatExp, quatLog, quatMultiply, slerpInto } from './quaternion.ts';
 import type { ParsedTrack, TrackKind, TrackWrap } from './track-options.ts';
 import { weightedSegmentEval } from './weighted.ts';
 import { type WrapLocation, wrapTime } from './wrap.ts';
 
-/** Segment kinds (0 is a polynomial in τ). */
+/** Segment kinds (0 is a polynomial: Hermite, linear or step, by the key's interpolation). */
 const WEIGHTED = 1;
 const SLERP = 2;
+
+/** Interpolation codes (index into `INTERPOLATIONS` of `track-options.ts`). */
+const LINEAR = 1;
+const STEP = 2;
 
 /** Everything a track evaluates from. All arrays are owned by the track and never handed out. */
 export interface TrackData {
@@ -32,10 +53,13 @@ export interface TrackData {
   readonly inWeights: Float64Array;
   readonly outWeights: Float64Array;
   readonly wrap: TrackWrap;
-  /** Per segment: 0 polynomial, 1 weighted Bézier, 2 slerp. */
+  /** Per segment: 0 polynomial (Hermite, linear or step, by `interpolation`), 1 weighted Bézier, 2 slerp. */
   readonly segmentKind: Uint8Array;
-  /** `[c0, c1, c2, c3]` in τ for segment s, coordinate j at `(s·d + j)·4`. */
-  readonly coefficients: Float64Array;
+  /**
+   * The spline the Hermite segments are evaluated from: knots `times`, points `values`, tangents `inTangents` and
+   * `outTangents` (the same arrays), open; its power coefficients are in the local t = (time − t_k)/h.
+   */
+  readonly spline: SplineData;
   /** Vector: x_{n−1} − x₀ (the cycle offset). Rotation: log(q_{n−1}·q₀⁻¹), pure. */
   readonly cycleOffset: Float64Array;
   /** Value, one-sided velocity at t₀ (from the right) and at t₁ (from the left). */
@@ -45,9 +69,15 @@ export interface TrackData {
   readonly endVelocity: Float64Array;
 }
 
-/** The cursor of sequential playback: the last segment found. Any value is safe; it is only a hint. */
-export interface TrackCursor {
-  segment: number;
+/**
+ * The cursor of sequential playback: the last segment found (and its local t), the engine's `Location`. Any value is
+ * safe; the segment is only a hint.
+ */
+export type TrackCursor = Location;
+
+/** A fresh cursor at segment 0. */
+export function createCursor(): TrackCursor {
+  return { segment: 0, t: 0 };
 }
 
 const WEIGHTED_MODE = 7;
@@ -57,25 +87,10 @@ export function createTrackData(p: ParsedTrack, inT: Float64Array, outT: Float64
   const { count: n, dimension: d, times, values, interpolation, modes } = p;
   const segments = Math.max(n - 1, 0);
   const segmentKind = new Uint8Array(segments);
-  const coefficients = new Float64Array(segments * d * 4);
   for (let s = 0; s < segments; s++) {
-    const h = times[s + 1]! - times[s]!;
     const interp = interpolation[s]!;
     if (interp === 0 && (modes[s] === WEIGHTED_MODE || modes[s + 1] === WEIGHTED_MODE)) segmentKind[s] = WEIGHTED;
-    if (interp === 1 && p.kind === 'rotation') segmentKind[s] = SLERP;
-    for (let j = 0; j < d; j++) {
-      const x0 = values[s * d + j]!;
-      const delta = (values[(s + 1) * d + j]! - x0) / h;
-      const c = (s * d + j) * 4;
-      coefficients[c] = x0;
-      if (interp === 1) coefficients[c + 1] = delta;
-      if (interp !== 0) continue;
-      const m0 = outT[s * d + j]!;
-      const m1 = inT[(s + 1) * d + j]!;
-      coefficients[c + 1] = m0;
-      coefficients[c + 2] = (3 * delta - 2 * m0 - m1) / h;
-      coefficients[c + 3] = (m0 + m1 - 2 * delta) / (h * h);
-    }
+    if (interp === LINEAR && p.kind === 'rotation') segmentKind[s] = SLERP;
   }
   const cycleOffset = new Float64Array(d);
   if (p.kind === 'rotation') {
@@ -104,14 +119,14 @@ export function createTrackData(p: ParsedTrack, inT: Float64Array, outT: Float64
     outWeights: p.outWeights,
     wrap: p.wrap,
     segmentKind,
-    coefficients,
+    spline: createSplineData(d, false, times, values, inT, outT),
     cycleOffset,
     startValue: new Float64Array(d),
     startVelocity: new Float64Array(d),
     endValue: new Float64Array(d),
     endVelocity: new Float64Array(d),
   };
-  const cursor = { segment: 0 };
+  const cursor = createCursor();
   evaluateInside(data, cursor, times[0]!, 0, data.startValue);
   evaluateInside(data, cursor, times[n - 1]!, 0, data.endValue);
   if (n > 1) {
@@ -122,31 +137,12 @@ export function createTrackData(p: ParsedTrack, inT: Float64Array, outT: Float64
 }
 
 /**
- * The segment holding `time` ∈ [t₀, t_{n−1}]: the last k with t_k ≤ time, at most n − 2. Checks the cursor's segment
- * and the next one first (O(1) for sequential playback), then binary search (O(log n)); updates the cursor.
+ * The segment holding `time` ∈ [t₀, t_{n−1}] (n ≥ 2): the last k with t_k ≤ time, at most n − 2. The engine's hinted
+ * knot search (`locateNear`) from the cursor's segment: O(1) amortized for sequential playback, O(log n) otherwise.
+ * Updates the cursor (segment and local t).
  */
 export function locateSegment(data: TrackData, cursor: TrackCursor, time: number): number {
-  const times = data.times;
-  const last = data.count - 2;
-  let i = cursor.segment;
-  if (!(i >= 0 && i <= last)) i = 0;
-  if (time >= times[i]!) {
-    if (i === last || time < times[i + 1]!) return i;
-    const j = i + 1;
-    if (j === last || time < times[j + 1]!) {
-      cursor.segment = j;
-      return j;
-    }
-  }
-  let lo = 0;
-  let hi = last;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (times[mid]! <= time) lo = mid;
-    else hi = mid - 1;
-  }
-  cursor.segment = lo;
-  return lo;
+  return locateNear(data.spline, time, cursor.segment, cursor).segment;
 }
 
 const buffer = new Float64Array(12);
@@ -164,15 +160,16 @@ export function evaluateInside(data: TrackData, cursor: TrackCursor, time: numbe
 
 /**
  * Evaluates derivative `order` of segment `s` at `time` ∈ [t_s, t_{s+1}] into `out[0 … d)`, without locating: at
- * t_{s+1} this is the end of segment s (the left limit), which `evaluateInside` only gives at the last key.
+ * t_{s+1} this is the end of segment s (the left limit), which `evaluateInside` only gives at the last key. The local
+ * t = (time − t_s)/h is the one the engine's knot search computes, bit for bit.
  */
 export function evaluateSegment(data: TrackData, s: number, time: number, order: number, out: Float64Array) {
   const { count: n, dimension: d, times, values } = data;
   const t0 = times[s]!;
   const h = times[s + 1]! - t0;
+  const t = (time - t0) / h;
   const kind = data.segmentKind[s]!;
   if (kind === WEIGHTED) {
-    const x = time === times[s + 1]! ? 1 : (time - t0) / h;
     weightedSegmentEval(
       out,
       order,
@@ -184,16 +181,21 @@ export function evaluateSegment(data: TrackData, s: number, time: number, order:
       h,
       data.outWeights[s]!,
       data.inWeights[s + 1]!,
-      x,
+      t,
     );
     return;
   }
+  const interp = data.interpolation[s]!;
   if (data.kind === 'rotation') {
     if (kind === SLERP) {
-      slerpInto(buffer, values, 4 * s, 4 * s + 4, time === times[s + 1]! ? 1 : (time - t0) / h, h);
+      slerpInto(buffer, values, 4 * s, 4 * s + 4, t, h);
     } else {
-      polynomialInto(buffer, data.coefficients, s, 4, time - t0, Math.max(order, 1), 4);
-      if (time === times[n - 1]!) buffer.set(values.subarray(4 * (n - 1), 4 * n));
+      if (interp === STEP) {
+        straightInto(buffer, values, s, 4, time - t0, h, STEP, 0, 4);
+        if (time === times[n - 1]!) buffer.set(values.subarray(4 * (n - 1), 4 * n));
+      } else {
+        for (let k = 0; k <= order; k++) splineSegment(data.spline, s, t, k, buffer, 4 * k);
+      }
       if (!normalizeCurve(buffer, order)) {
         // |h(t)| = 0: only with tangents that drive the curve through the origin of R⁴; hold the nearer key.
         const key = time - t0 < h / 2 ? s : s + 1;
@@ -205,49 +207,49 @@ export function evaluateSegment(data: TrackData, s: number, time: number, order:
     for (let j = 0; j < 4; j++) out[j] = buffer[4 * order + j]!;
     return;
   }
-  if (order === 0 && time === times[s + 1]! && (s + 1 === n - 1 || data.interpolation[s] !== 2)) {
-    for (let j = 0; j < d; j++) out[j] = values[(s + 1) * d + j]!;
+  if (interp !== 0) {
+    if (order === 0 && time === times[s + 1]! && (s + 1 === n - 1 || interp !== STEP)) {
+      for (let j = 0; j < d; j++) out[j] = values[(s + 1) * d + j]!;
+    } else straightInto(out, values, s, d, time - t0, h, interp, order, 0);
     return;
   }
-  if (order === 1 && time === times[s + 1]! && data.interpolation[s] === 0) {
+  if (order === 1 && time === times[s + 1]!) {
     // The left derivative at the segment's end is the in-tangent; the power form would round it.
     for (let j = 0; j < d; j++) out[j] = data.inTangents[(s + 1) * d + j]!;
     return;
   }
-  polynomialInto(out, data.coefficients, s, d, time - t0, order, 0);
+  // The engine's segment: at t = 1 (time = t_{s+1}) the end point itself, otherwise the power form in t.
+  splineSegment(data.spline, s, t, order, out);
 }
 
 /**
- * Writes derivatives of segment `s`'s polynomials at τ. With `stride` 0 only derivative `order` is written at
- * out[0 … d); with stride > 0 derivatives 0 … order are written at out[o·stride + j].
+ * A linear (`interpolation` 1) or step (2) segment at τ = time − t_s ≥ 0: the value x_s + τ·δ with
+ * δ = (x_{s+1} − x_s)/h (step: δ = 0), the velocity δ, the acceleration 0. With `stride` 0 only derivative `order` is
+ * written at out[0 … d); with stride > 0 derivatives 0 … 2 at out[o·stride + j]. A −0 slope or step value reads as 0
+ * (`+ 0`), as the power form x_s + τ(δ + τ(0 + τ·0)) gives it, which the 1-D playback cache evaluates.
  */
-function polynomialInto(
+export function straightInto(
   out: Float64Array,
-  coef: Float64Array,
+  values: Float64Array,
   s: number,
   d: number,
   tau: number,
+  h: number,
+  interp: number,
   order: number,
   stride: number,
 ) {
   for (let j = 0; j < d; j++) {
-    const c = (s * d + j) * 4;
-    const c0 = coef[c]!;
-    const c1 = coef[c + 1]!;
-    const c2 = coef[c + 2]!;
-    const c3 = coef[c + 3]!;
+    const x0 = values[s * d + j]!;
+    const delta = interp === LINEAR ? (values[(s + 1) * d + j]! - x0) / h + 0 : 0;
+    const value = x0 + tau * delta;
     if (stride === 0) {
-      out[j] =
-        order === 0
-          ? c0 + tau * (c1 + tau * (c2 + tau * c3))
-          : order === 1
-            ? c1 + tau * (2 * c2 + 3 * c3 * tau)
-            : 2 * c2 + 6 * c3 * tau;
+      out[j] = order === 0 ? value : order === 1 ? delta : 0;
       continue;
     }
-    out[j] = c0 + tau * (c1 + tau * (c2 + tau * c3));
-    out[stride + j] = c1 + tau * (2 * c2 + 3 * c3 * tau);
-    out[2 * stride + j] = 2 * c2 + 6 * c3 * tau;
+    out[j] = value;
+    out[stride + j] = delta;
+    out[2 * stride + j] = 0;
   }
 }
 
