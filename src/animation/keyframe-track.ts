@@ -31,6 +31,16 @@ import {
 
 let readData: (track: KeyframeTrack) => TrackData;
 
+/** Slots of the 1-D playback cache (`KeyframeTrack.#play`). */
+const PLAY_LO = 0;
+const PLAY_H = 1;
+const PLAY_END = 2;
+const PLAY_C0 = 3;
+const PLAY_C1 = 4;
+const PLAY_C2 = 5;
+const PLAY_C3 = 6;
+const PLAY_SIZE = 7;
+
 /** @internal The flat data of a track, for the exporters of this folder (not part of the public API). */
 export function trackData(track: KeyframeTrack): TrackData {
   return readData(track);
@@ -74,19 +84,15 @@ function checkTime(time: unknown, name = 'time'): number {
 export class KeyframeTrack {
   readonly #data: TrackData;
   readonly #cursor: TrackCursor = createCursor();
-  // The playback cache of a 1-D vector track: the cursor's segment, as its start #lo, the divisor #h of the local
-  // parameter t = (time − #lo)/#h, the bound #end (the segment is [#lo, t_{s+1}) exactly where 0 ≤ t < #end) and the
-  // power coefficients in t, filled by #cache. A Hermite segment has the engine's t and coefficients (#h = h, #end = 1,
-  // `TrackData.spline`), a linear or step one t = τ = time − #lo (#h = 1, #end = h) and x_s + τ·δ. Plain double fields
-  // (always doubles, so the hidden class and field representation never change): a call inside the segment reads no
-  // array. #lo = #h = #end = NaN (every check fails) for other tracks, one-key tracks and weighted segments.
-  #lo = Number.NaN;
-  #h = Number.NaN;
-  #end = Number.NaN;
-  #c0 = 0.5;
-  #c1 = 0.5;
-  #c2 = 0.5;
-  #c3 = 0.5;
+  // The playback cache of a 1-D vector track, filled by #cache with the cursor's segment s: [lo, h, end, c0, c1, c2, c3]
+  // at PLAY_*. The local parameter is t = (time − lo)/h, the segment is [lo, t_{s+1}) exactly where 0 ≤ t < end, and
+  // the value is c0 + t(c1 + t(c2 + t·c3)). A Hermite segment has the engine's t and coefficients (h = t_{s+1} − t_s,
+  // end = 1, `TrackData.spline`), a linear or step one t = τ = time − lo (h = 1, end = t_{s+1} − t_s) and x_s + τ·δ.
+  // One typed array (not seven double fields, each a boxed number to load) on its own ArrayBuffer, so its storage is
+  // outside the JS heap at a fixed address: where the track is a constant for the optimizing compiler (a playback
+  // loop over one track), V8 folds the array's address and length, and a call inside the segment is seven loads.
+  // All NaN (every check fails) for other tracks, one-key tracks and weighted segments.
+  readonly #play = new Float64Array(new ArrayBuffer(PLAY_SIZE * 8)).fill(Number.NaN);
 
   static {
     readData = (track) => track.#data;
@@ -228,9 +234,10 @@ export class KeyframeTrack {
     // Playback fast path of a 1-D track (the arithmetic of evaluateTrack, so bit-identical): while `time` stays in the
     // segment of the last call, the local t, one range check and one Horner form.
     if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
-      const t = (time - this.#lo) / this.#h;
-      if (t >= 0 && t < this.#end) {
-        out[0] = this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+      const p = this.#play;
+      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
+      if (t >= 0 && t < p[PLAY_END]!) {
+        out[0] = p[PLAY_C0]! + t * (p[PLAY_C1]! + t * (p[PLAY_C2]! + t * p[PLAY_C3]!));
         return out;
       }
     }
@@ -258,9 +265,10 @@ export class KeyframeTrack {
   velocity(time: number, out?: Float64Array): Float64Array {
     // The playback fast path of `value`, differentiated (the engine's order-1 form, so bit-identical).
     if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
-      const t = (time - this.#lo) / this.#h;
-      if (t >= 0 && t < this.#end) {
-        out[0] = (this.#c1 + t * (2 * this.#c2 + t * 3 * this.#c3)) / this.#h;
+      const p = this.#play;
+      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
+      if (t >= 0 && t < p[PLAY_END]!) {
+        out[0] = (p[PLAY_C1]! + t * (2 * p[PLAY_C2]! + t * 3 * p[PLAY_C3]!)) / p[PLAY_H]!;
         return out;
       }
     }
@@ -290,21 +298,22 @@ export class KeyframeTrack {
     const h = d.times[s + 1]! - lo;
     const interp = d.interpolation[s]!;
     const polynomial = d.segmentKind[s] === 0;
-    this.#lo = polynomial ? lo : Number.NaN;
-    this.#h = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
-    this.#end = polynomial ? (interp === 0 ? 1 : h) : Number.NaN;
+    const p = this.#play;
+    p[PLAY_LO] = polynomial ? lo : Number.NaN;
+    p[PLAY_H] = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
+    p[PLAY_END] = polynomial ? (interp === 0 ? 1 : h) : Number.NaN;
     if (interp === 0) {
       const c = d.spline.coefficients;
-      this.#c0 = c[4 * s]!;
-      this.#c1 = c[4 * s + 1]!;
-      this.#c2 = c[4 * s + 2]!;
-      this.#c3 = c[4 * s + 3]!;
+      p[PLAY_C0] = c[4 * s]!;
+      p[PLAY_C1] = c[4 * s + 1]!;
+      p[PLAY_C2] = c[4 * s + 2]!;
+      p[PLAY_C3] = c[4 * s + 3]!;
     } else {
       const x0 = d.values[s]!;
-      this.#c0 = x0;
-      this.#c1 = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
-      this.#c2 = 0;
-      this.#c3 = 0;
+      p[PLAY_C0] = x0;
+      p[PLAY_C1] = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
+      p[PLAY_C2] = 0;
+      p[PLAY_C3] = 0;
     }
   }
 
@@ -315,8 +324,9 @@ export class KeyframeTrack {
    */
   valueScalar(time: number): number {
     if (typeof time === 'number') {
-      const t = (time - this.#lo) / this.#h;
-      if (t >= 0 && t < this.#end) return this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+      const p = this.#play;
+      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
+      if (t >= 0 && t < p[PLAY_END]!) return p[PLAY_C0]! + t * (p[PLAY_C1]! + t * (p[PLAY_C2]! + t * p[PLAY_C3]!));
     }
     return this.#valueScalar(time);
   }
