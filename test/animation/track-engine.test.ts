@@ -1,0 +1,119 @@
+import { describe, expect, test } from 'vitest';
+import { KeyframeTrack } from '../../src/animation/keyframe-track.ts';
+import type { Interpolation, TangentMode } from '../../src/animation/track-options.ts';
+import { HermiteSpline } from '../../src/spline.ts';
+import { rng, SEED, withSeed } from '../support/rng.ts';
+import { randomTimes } from './helpers.ts';
+
+type R = ReturnType<typeof rng>;
+
+/** The track's resolved in- or out-tangents, one array per key. */
+const tangents = (t: KeyframeTrack, side: 'in' | 'out') =>
+  Array.from({ length: t.keyCount }, (_, i) => Array.from(side === 'in' ? t.inTangent(i) : t.outTangent(i)));
+
+/** The spline on the track's data: knots = times, points = values, in/out tangents = the resolved tangents. */
+const splineOf = (t: KeyframeTrack) =>
+  new HermiteSpline({
+    points: Array.from({ length: t.keyCount }, (_, i) => Array.from(t.keyValue(i))),
+    inTangents: tangents(t, 'in'),
+    outTangents: tangents(t, 'out'),
+    knots: t.times,
+  });
+
+/** Times inside [t₀, t_{n−1}]: the keys, random times, and the doubles next to each interior key. */
+function insideTimes(r: R, times: number[]): number[] {
+  const xs = [...times];
+  for (let s = 0; s < 200; s++) xs.push(r.uniform(times[0]!, times[times.length - 1]!));
+  for (const k of times.slice(1, -1)) xs.push(k * (1 - 2 ** -52), k * (1 + 2 ** -52));
+  return xs.filter((x) => x >= times[0]! && x <= times[times.length - 1]!);
+}
+
+describe('keyframe tracks evaluate through the spline engine of HermiteSpline', () => {
+  // The track's Hermite segments are the spline's segments: the same located t, the same power coefficients and the
+  // same Horner forms (core/spline-data.ts). So the results are equal bit for bit, not just close; a second engine
+  // with its own coefficients (e.g. in τ = time − t_k) would differ in the last bits at most of these times.
+  test('a Hermite vector track equals the HermiteSpline on its keys and tangents, bit for bit', () =>
+    withSeed(SEED, () => {
+      const r = rng(SEED);
+      const modes: TangentMode[] = ['auto', 'auto-clamped', 'smooth', 'linear', 'flat', 'free', 'broken'];
+      for (let run = 0; run < 70; run++) {
+        const n = r.int(2, 8);
+        const d = r.int(1, 3);
+        const times = randomTimes(r, n, 0.01, 3);
+        const mode = modes[run % modes.length]!;
+        const given = r.points(n, d, -3, 3);
+        const track = new KeyframeTrack({
+          times,
+          values: r.points(n, d, -5, 5),
+          tangentMode: mode,
+          ...(mode === 'free' ? { inTangents: given, outTangents: given } : {}),
+          ...(mode === 'broken' ? { inTangents: given, outTangents: r.points(n, d, -3, 3) } : {}),
+        });
+        const spline = splineOf(track);
+        const out = new Float64Array(d);
+        for (const x of insideTimes(r, times)) {
+          expect(Array.from(track.value(x))).toEqual(Array.from(spline.point(x, out)));
+          expect(Array.from(track.acceleration(x))).toEqual(Array.from(spline.derivative(x, 2, out)));
+          // At the last key the track's velocity is the in-tangent exactly (its left derivative); the spline's is the
+          // power form there, within rounding.
+          if (x === times[n - 1]) continue;
+          expect(Array.from(track.velocity(x))).toEqual(Array.from(spline.derivative(x, 1, out)));
+        }
+        if (d === 1) {
+          // The 1-D playback path reads the same engine: value(time, out) and valueScalar equal the spline too.
+          const one = new Float64Array(1);
+          for (const x of insideTimes(r, times)) {
+            const p = spline.point(x, out)[0]!;
+            expect(track.value(x, one)[0]).toBe(p);
+            expect(track.valueScalar(x)).toBe(p);
+          }
+        }
+      }
+    }));
+
+  test('the Hermite segments of a mixed track are the spline’s; linear and step segments keep x_k + τ·δ and x_k', () =>
+    withSeed(SEED + 1, () => {
+      const r = rng(SEED + 1);
+      const kinds: Interpolation[] = ['hermite', 'linear', 'step'];
+      for (let run = 0; run < 40; run++) {
+        const n = r.int(3, 9);
+        const times = randomTimes(r, n, 0.05, 2);
+        const values = Array.from({ length: n }, () => r.uniform(-5, 5));
+        const interpolation = Array.from({ length: n }, () => kinds[r.int(0, 2)]!);
+        const track = new KeyframeTrack({ times, values, interpolation, tangentMode: 'auto' });
+        const spline = splineOf(track);
+        const one = new Float64Array(1);
+        for (let s = 0; s < 300; s++) {
+          const x = r.uniform(times[0]!, times[n - 1]!);
+          const k = track.locate(x);
+          const tau = x - times[k]!;
+          const expected =
+            interpolation[k] === 'hermite'
+              ? spline.point(x)[0]!
+              : interpolation[k] === 'linear'
+                ? values[k]! + tau * ((values[k + 1]! - values[k]!) / (times[k + 1]! - times[k]!))
+                : values[k]!;
+          expect(track.value(x)[0]).toBe(expected);
+          expect(track.value(x, one)[0]).toBe(expected);
+          expect(track.valueScalar(x)).toBe(expected);
+        }
+      }
+    }));
+
+  test('a Hermite rotation track is the normalized spline through its quaternions, bit for bit', () =>
+    withSeed(SEED + 2, () => {
+      const r = rng(SEED + 2);
+      for (let run = 0; run < 30; run++) {
+        const n = r.int(2, 6);
+        const times = randomTimes(r, n, 0.1, 2);
+        const values = r.points(n, 4).map((q) => q.map((c) => c / Math.hypot(...q)));
+        const track = new KeyframeTrack({ kind: 'rotation', times, values, tangentMode: 'auto' });
+        const spline = splineOf(track);
+        for (const x of insideTimes(r, times)) {
+          const p = spline.point(x);
+          const norm = Math.hypot(p[0]!, p[1]!, p[2]!, p[3]!);
+          expect(Array.from(track.value(x))).toEqual(Array.from(p, (c) => c / norm));
+        }
+      }
+    }));
+});
