@@ -31,15 +31,11 @@ import {
 
 let readData: (track: KeyframeTrack) => TrackData;
 
-/** Slots of the 1-D playback cache (`KeyframeTrack.#play`). */
+/** Slots of the 1-D playback cache (`KeyframeTrack.#play`): lo, h, end, then c0 … c3 from PLAY_C. */
 const PLAY_LO = 0;
 const PLAY_H = 1;
 const PLAY_END = 2;
-const PLAY_C0 = 3;
-const PLAY_C1 = 4;
-const PLAY_C2 = 5;
-const PLAY_C3 = 6;
-const PLAY_SIZE = 7;
+const PLAY_C = 3;
 
 /** @internal The flat data of a track, for the exporters of this folder (not part of the public API). */
 export function trackData(track: KeyframeTrack): TrackData {
@@ -85,14 +81,14 @@ export class KeyframeTrack {
   readonly #data: TrackData;
   readonly #cursor: TrackCursor = createCursor();
   // The playback cache of a 1-D vector track, filled by #cache with the cursor's segment s: [lo, h, end, c0, c1, c2, c3]
-  // at PLAY_*. The local parameter is t = (time − lo)/h, the segment is [lo, t_{s+1}) exactly where 0 ≤ t < end, and
+  // (PLAY_LO …). The local parameter is t = (time − lo)/h, the segment is [lo, t_{s+1}) exactly where 0 ≤ t < end, and
   // the value is c0 + t(c1 + t(c2 + t·c3)). A Hermite segment has the engine's t and coefficients (h = t_{s+1} − t_s,
   // end = 1, `TrackData.spline`), a linear or step one t = τ = time − lo (h = 1, end = t_{s+1} − t_s) and x_s + τ·δ.
   // One typed array (not seven double fields, each a boxed number to load) on its own ArrayBuffer, so its storage is
   // outside the JS heap at a fixed address: where the track is a constant for the optimizing compiler (a playback
   // loop over one track), V8 folds the array's address and length, and a call inside the segment is seven loads.
   // All NaN (every check fails) for other tracks, one-key tracks and weighted segments.
-  readonly #play = new Float64Array(new ArrayBuffer(PLAY_SIZE * 8)).fill(Number.NaN);
+  readonly #play = new Float64Array(new ArrayBuffer((PLAY_C + 4) * 8)).fill(Number.NaN);
 
   static {
     readData = (track) => track.#data;
@@ -237,7 +233,7 @@ export class KeyframeTrack {
       const p = this.#play;
       const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
       if (t >= 0 && t < p[PLAY_END]!) {
-        out[0] = p[PLAY_C0]! + t * (p[PLAY_C1]! + t * (p[PLAY_C2]! + t * p[PLAY_C3]!));
+        out[0] = p[PLAY_C]! + t * (p[PLAY_C + 1]! + t * (p[PLAY_C + 2]! + t * p[PLAY_C + 3]!));
         return out;
       }
     }
@@ -268,7 +264,7 @@ export class KeyframeTrack {
       const p = this.#play;
       const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
       if (t >= 0 && t < p[PLAY_END]!) {
-        out[0] = (p[PLAY_C1]! + t * (2 * p[PLAY_C2]! + t * 3 * p[PLAY_C3]!)) / p[PLAY_H]!;
+        out[0] = (p[PLAY_C + 1]! + t * (2 * p[PLAY_C + 2]! + t * 3 * p[PLAY_C + 3]!)) / p[PLAY_H]!;
         return out;
       }
     }
@@ -304,16 +300,16 @@ export class KeyframeTrack {
     p[PLAY_END] = polynomial ? (interp === 0 ? 1 : h) : Number.NaN;
     if (interp === 0) {
       const c = d.spline.coefficients;
-      p[PLAY_C0] = c[4 * s]!;
-      p[PLAY_C1] = c[4 * s + 1]!;
-      p[PLAY_C2] = c[4 * s + 2]!;
-      p[PLAY_C3] = c[4 * s + 3]!;
+      p[PLAY_C] = c[4 * s]!;
+      p[PLAY_C + 1] = c[4 * s + 1]!;
+      p[PLAY_C + 2] = c[4 * s + 2]!;
+      p[PLAY_C + 3] = c[4 * s + 3]!;
     } else {
       const x0 = d.values[s]!;
-      p[PLAY_C0] = x0;
-      p[PLAY_C1] = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
-      p[PLAY_C2] = 0;
-      p[PLAY_C3] = 0;
+      p[PLAY_C] = x0;
+      p[PLAY_C + 1] = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
+      p[PLAY_C + 2] = 0;
+      p[PLAY_C + 3] = 0;
     }
   }
 
@@ -326,7 +322,8 @@ export class KeyframeTrack {
     if (typeof time === 'number') {
       const p = this.#play;
       const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
-      if (t >= 0 && t < p[PLAY_END]!) return p[PLAY_C0]! + t * (p[PLAY_C1]! + t * (p[PLAY_C2]! + t * p[PLAY_C3]!));
+      if (t >= 0 && t < p[PLAY_END]!)
+        return p[PLAY_C]! + t * (p[PLAY_C + 1]! + t * (p[PLAY_C + 2]! + t * p[PLAY_C + 3]!));
     }
     return this.#valueScalar(time);
   }

@@ -228,7 +228,7 @@ export function evaluateSegment(data: TrackData, s: number, time: number, order:
  * written at out[0 … d); with stride > 0 derivatives 0 … 2 at out[o·stride + j]. A −0 slope or step value reads as 0
  * (`+ 0`), as the power form x_s + τ(δ + τ(0 + τ·0)) gives it, which the 1-D playback cache evaluates.
  */
-export function straightInto(
+function straightInto(
   out: Float64Array,
   values: Float64Array,
   s: number,
