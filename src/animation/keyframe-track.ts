@@ -31,11 +31,24 @@ import {
 
 let readData: (track: KeyframeTrack) => TrackData;
 
-/** Slots of the 1-D playback cache (`KeyframeTrack.#play`): lo, h, end, then c0 … c3 from PLAY_C. */
-const PLAY_LO = 0;
-const PLAY_H = 1;
-const PLAY_END = 2;
-const PLAY_C = 3;
+const bitsView = new DataView(new ArrayBuffer(8));
+
+/** The largest double below the finite x (IEEE 754 nextDown; −Number.MIN_VALUE for 0). */
+function nextDown(x: number): number {
+  if (x === 0) return -Number.MIN_VALUE;
+  bitsView.setFloat64(0, x);
+  const high = bitsView.getUint32(0);
+  const low = bitsView.getUint32(4);
+  // Positive: the bit pattern minus one; negative: plus one (a larger magnitude).
+  if (x > 0) {
+    bitsView.setUint32(4, low === 0 ? 0xffffffff : low - 1);
+    if (low === 0) bitsView.setUint32(0, high - 1);
+  } else {
+    bitsView.setUint32(4, low === 0xffffffff ? 0 : low + 1);
+    if (low === 0xffffffff) bitsView.setUint32(0, high + 1);
+  }
+  return bitsView.getFloat64(0);
+}
 
 /** @internal The flat data of a track, for the exporters of this folder (not part of the public API). */
 export function trackData(track: KeyframeTrack): TrackData {
@@ -80,15 +93,20 @@ function checkTime(time: unknown, name = 'time'): number {
 export class KeyframeTrack {
   readonly #data: TrackData;
   readonly #cursor: TrackCursor = createCursor();
-  // The playback cache of a 1-D vector track, filled by #cache with the cursor's segment s: [lo, h, end, c0, c1, c2, c3]
-  // (PLAY_LO …). The local parameter is t = (time − lo)/h, the segment is [lo, t_{s+1}) exactly where 0 ≤ t < end, and
-  // the value is c0 + t(c1 + t(c2 + t·c3)). A Hermite segment has the engine's t and coefficients (h = t_{s+1} − t_s,
-  // end = 1, `TrackData.spline`), a linear or step one t = τ = time − lo (h = 1, end = t_{s+1} − t_s) and x_s + τ·δ.
-  // One typed array (not seven double fields, each a boxed number to load) on its own ArrayBuffer, so its storage is
-  // outside the JS heap at a fixed address: where the track is a constant for the optimizing compiler (a playback
-  // loop over one track), V8 folds the array's address and length, and a call inside the segment is seven loads.
-  // All NaN (every check fails) for other tracks, one-key tracks and weighted segments.
-  readonly #play = new Float64Array(new ArrayBuffer((PLAY_C + 4) * 8)).fill(Number.NaN);
+  // The playback cache of a 1-D vector track, filled by #cache with the cursor's segment s: a call with
+  // #lo ≤ time < #hi is c0 + t(c1 + t(c2 + t·c3)) with t = (time − #lo)/#h. A Hermite segment has the engine's t and
+  // power coefficients (#h = h, `TrackData.spline`), and #hi is t_{s+1} lowered, if needed, to where t < 1 (the engine
+  // returns the end point itself at t = 1); a linear or step one has t = τ = time − #lo (#h = 1, #hi = t_{s+1}) and
+  // x_s + τ·δ. Plain double fields, always doubles (so the hidden class and field representation never change): a
+  // call inside the segment reads no array. #lo = #hi = NaN (every check fails) for other tracks, one-key tracks and
+  // weighted segments.
+  #lo = Number.NaN;
+  #hi = Number.NaN;
+  #h = Number.NaN;
+  #c0 = 0.5;
+  #c1 = 0.5;
+  #c2 = 0.5;
+  #c3 = 0.5;
 
   static {
     readData = (track) => track.#data;
@@ -228,14 +246,17 @@ export class KeyframeTrack {
    */
   value(time: number, out?: Float64Array): Float64Array {
     // Playback fast path of a 1-D track (the arithmetic of evaluateTrack, so bit-identical): while `time` stays in the
-    // segment of the last call, the local t, one range check and one Horner form.
-    if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
-      const p = this.#play;
-      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
-      if (t >= 0 && t < p[PLAY_END]!) {
-        out[0] = p[PLAY_C]! + t * (p[PLAY_C + 1]! + t * (p[PLAY_C + 2]! + t * p[PLAY_C + 3]!));
-        return out;
-      }
+    // segment of the last call, one range check, the local t and one Horner form.
+    if (
+      typeof time === 'number' &&
+      time >= this.#lo &&
+      time < this.#hi &&
+      out instanceof Float64Array &&
+      out.length > 0
+    ) {
+      const t = (time - this.#lo) / this.#h;
+      out[0] = this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+      return out;
     }
     return this.#value(time, out);
   }
@@ -260,13 +281,16 @@ export class KeyframeTrack {
    */
   velocity(time: number, out?: Float64Array): Float64Array {
     // The playback fast path of `value`, differentiated (the engine's order-1 form, so bit-identical).
-    if (typeof time === 'number' && out instanceof Float64Array && out.length > 0) {
-      const p = this.#play;
-      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
-      if (t >= 0 && t < p[PLAY_END]!) {
-        out[0] = (p[PLAY_C + 1]! + t * (2 * p[PLAY_C + 2]! + t * 3 * p[PLAY_C + 3]!)) / p[PLAY_H]!;
-        return out;
-      }
+    if (
+      typeof time === 'number' &&
+      time >= this.#lo &&
+      time < this.#hi &&
+      out instanceof Float64Array &&
+      out.length > 0
+    ) {
+      const t = (time - this.#lo) / this.#h;
+      out[0] = (this.#c1 + t * (2 * this.#c2 + t * 3 * this.#c3)) / this.#h;
+      return out;
     }
     return this.#evaluate(time, 1, out);
   }
@@ -294,23 +318,25 @@ export class KeyframeTrack {
     const h = d.times[s + 1]! - lo;
     const interp = d.interpolation[s]!;
     const polynomial = d.segmentKind[s] === 0;
-    const p = this.#play;
-    p[PLAY_LO] = polynomial ? lo : Number.NaN;
-    p[PLAY_H] = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
-    p[PLAY_END] = polynomial ? (interp === 0 ? 1 : h) : Number.NaN;
+    let hi = d.times[s + 1]!;
     if (interp === 0) {
+      // t = (time − lo)/h is monotone in time; where it rounds to 1 below t_{s+1} (h inexact), stop the cache there.
+      for (let below = nextDown(hi); below >= lo && (below - lo) / h >= 1; below = nextDown(below)) hi = below;
       const c = d.spline.coefficients;
-      p[PLAY_C] = c[4 * s]!;
-      p[PLAY_C + 1] = c[4 * s + 1]!;
-      p[PLAY_C + 2] = c[4 * s + 2]!;
-      p[PLAY_C + 3] = c[4 * s + 3]!;
+      this.#c0 = c[4 * s]!;
+      this.#c1 = c[4 * s + 1]!;
+      this.#c2 = c[4 * s + 2]!;
+      this.#c3 = c[4 * s + 3]!;
     } else {
       const x0 = d.values[s]!;
-      p[PLAY_C] = x0;
-      p[PLAY_C + 1] = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
-      p[PLAY_C + 2] = 0;
-      p[PLAY_C + 3] = 0;
+      this.#c0 = x0;
+      this.#c1 = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
+      this.#c2 = 0;
+      this.#c3 = 0;
     }
+    this.#lo = polynomial ? lo : Number.NaN;
+    this.#hi = polynomial ? hi : Number.NaN;
+    this.#h = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
   }
 
   /**
@@ -319,11 +345,9 @@ export class KeyframeTrack {
    * @throws RangeError when the track is not 1-D.
    */
   valueScalar(time: number): number {
-    if (typeof time === 'number') {
-      const p = this.#play;
-      const t = (time - p[PLAY_LO]!) / p[PLAY_H]!;
-      if (t >= 0 && t < p[PLAY_END]!)
-        return p[PLAY_C]! + t * (p[PLAY_C + 1]! + t * (p[PLAY_C + 2]! + t * p[PLAY_C + 3]!));
+    if (typeof time === 'number' && time >= this.#lo && time < this.#hi) {
+      const t = (time - this.#lo) / this.#h;
+      return this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
     }
     return this.#valueScalar(time);
   }

@@ -116,4 +116,41 @@ describe('keyframe tracks evaluate through the spline engine of HermiteSpline', 
         }
       }
     }));
+
+  test('the 1-D playback cache agrees with the engine where t rounds to 1 just below a key', () =>
+    withSeed(SEED + 3, () => {
+      // With h = t₁ − t₀ inexact, (time − t₀)/h can round to 1 for the double just below t₁; the engine then returns
+      // the end point itself (its t = 1 branch), so the cache must hand that time to the general path. These key
+      // pairs were found by search: for each, (t₁⁻ − t₀)/h === 1 with t₁⁻ the largest double below t₁.
+      const pairs = [
+        [-0.006283094894703585, 0.057579833552841374, 0.05757983355284137],
+        [-17.645125652160843, 22.302527467537956, 22.302527467537953],
+        [-0.11759458940756624, -0.012692975259571568, -0.01269297525957157],
+      ] as const;
+      const r = rng(SEED + 3);
+      for (const [t0, t1, below] of pairs) {
+        expect((below - t0) / (t1 - t0)).toBe(1);
+        // No double lies between `below` and t₁: their midpoint rounds to one of them.
+        expect([below, t1]).toContain((below + t1) / 2);
+        for (let run = 0; run < 20; run++) {
+          const times = [t0, t1, t1 + 1];
+          const values = [r.uniform(-5, 5), r.uniform(-5, 5), r.uniform(-5, 5)];
+          const slopes = [r.uniform(-50, 50), r.uniform(-50, 50), r.uniform(-50, 50)];
+          const one = new KeyframeTrack({ times, values, inTangents: slopes, outTangents: slopes });
+          const two = new KeyframeTrack({
+            times,
+            values: values.map((v) => [v, v]),
+            inTangents: slopes.map((m) => [m, m]),
+            outTangents: slopes.map((m) => [m, m]),
+          });
+          const out = new Float64Array(1);
+          one.value(t0 + (below - t0) / 2, out); // fill the cache with segment 0
+          const expected = two.value(below)[0]!;
+          expect(one.value(below, out)[0]).toBe(expected);
+          expect(one.valueScalar(below)).toBe(expected);
+          expect(one.velocity(below, out)[0]).toBe(two.velocity(below)[0]);
+          expect(expected).toBe(values[1]); // the engine's end point
+        }
+      }
+    }));
 });
