@@ -102,9 +102,13 @@ export class HermiteSpline {
     attachSplineData(this, this.#data);
   }
 
-  /** @internal Wraps validated data; for modules of this library only (not exported from index.ts). */
+  /**
+   * @internal Wraps data that is already validated, finite coefficients included (`splineDataFromOptions`,
+   * `parseSVGPathData` and `checkFinite` have checked it), without checking again; for modules of this library only
+   * (not exported from index.ts).
+   */
   static fromData(data: SplineData): HermiteSpline {
-    return HermiteSpline.#wrap(data);
+    return new HermiteSpline({ [DATA]: data } as unknown as HermiteSplineOptions);
   }
 
   static #wrap(data: SplineData): HermiteSpline {
