@@ -6,6 +6,7 @@
  * @module
  */
 import { describe, finiteNumber } from '../base/validate.ts';
+import { offsetCoefficients } from '../core/spline-data.ts';
 import { resolveRotationTangents } from './quaternion.ts';
 import { resolveVectorTangents } from './tangent-modes.ts';
 import {
@@ -31,24 +32,8 @@ import {
 
 let readData: (track: KeyframeTrack) => TrackData;
 
-const bitsView = new DataView(new ArrayBuffer(8));
-
-/** The largest double below the finite x (IEEE 754 nextDown; −Number.MIN_VALUE for 0). */
-function nextDown(x: number): number {
-  if (x === 0) return -Number.MIN_VALUE;
-  bitsView.setFloat64(0, x);
-  const high = bitsView.getUint32(0);
-  const low = bitsView.getUint32(4);
-  // Positive: the bit pattern minus one; negative: plus one (a larger magnitude).
-  if (x > 0) {
-    bitsView.setUint32(4, low === 0 ? 0xffffffff : low - 1);
-    if (low === 0) bitsView.setUint32(0, high - 1);
-  } else {
-    bitsView.setUint32(4, low === 0xffffffff ? 0 : low + 1);
-    if (low === 0xffffffff) bitsView.setUint32(0, high + 1);
-  }
-  return bitsView.getFloat64(0);
-}
+/** Scratch for the playback cache's coefficients. */
+const cacheCoefficients = new Float64Array(4);
 
 /** @internal The flat data of a track, for the exporters of this folder (not part of the public API). */
 export function trackData(track: KeyframeTrack): TrackData {
@@ -94,15 +79,13 @@ export class KeyframeTrack {
   readonly #data: TrackData;
   readonly #cursor: TrackCursor = createCursor();
   // The playback cache of a 1-D vector track, filled by #cache with the cursor's segment s: a call with
-  // #lo ≤ time < #hi is c0 + t(c1 + t(c2 + t·c3)) with t = (time − #lo)/#h. A Hermite segment has the engine's t and
-  // power coefficients (#h = h, `TrackData.spline`), and #hi is t_{s+1} lowered, if needed, to where t < 1 (the engine
-  // returns the end point itself at t = 1); a linear or step one has t = τ = time − #lo (#h = 1, #hi = t_{s+1}) and
-  // x_s + τ·δ. Plain double fields, always doubles (so the hidden class and field representation never change): a
-  // call inside the segment reads no array. #lo = #hi = NaN (every check fails) for other tracks, one-key tracks and
-  // weighted segments.
+  // #lo ≤ time < #hi = t_{s+1} is c0 + τ(c1 + τ(c2 + τ·c3)) with τ = time − #lo. A Hermite segment has the engine's
+  // coefficients in τ (`offsetCoefficients`, the expressions of `evaluateSegmentAtOffset` that the general path
+  // uses); a linear or step one has x_s + τ·δ. Plain double fields, always doubles (so the hidden class and field
+  // representation never change): a call inside the segment reads no array and divides nothing. #lo = #hi = NaN
+  // (every check fails) for other tracks, one-key tracks and weighted segments.
   #lo = Number.NaN;
   #hi = Number.NaN;
-  #h = Number.NaN;
   #c0 = 0.5;
   #c1 = 0.5;
   #c2 = 0.5;
@@ -241,7 +224,7 @@ export class KeyframeTrack {
    * The value at `time` (seconds, any finite number; outside the keys the wrap modes apply). Rotations are unit
    * quaternions. Exact up to rounding: a few ulps of the values' scale for Hermite segments, and every key time gives
    * its key's value exactly. On a 1-D track, a call in the Hermite, linear or step segment of the previous call costs
-   * one division t = (time − t_k)/h, a range check and one Horner form c0 + t(c1 + t(c2 + t·c3)); the result does not
+   * a range check, τ = time − t_k and one Horner form c0 + τ(c1 + τ(c2 + τ·c3)) (no division); the result does not
    * depend on the call order.
    */
   value(time: number, out?: Float64Array): Float64Array {
@@ -254,8 +237,8 @@ export class KeyframeTrack {
       out instanceof Float64Array &&
       out.length > 0
     ) {
-      const t = (time - this.#lo) / this.#h;
-      out[0] = this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+      const tau = time - this.#lo;
+      out[0] = this.#c0 + tau * (this.#c1 + tau * (this.#c2 + tau * this.#c3));
       return out;
     }
     return this.#value(time, out);
@@ -288,8 +271,8 @@ export class KeyframeTrack {
       out instanceof Float64Array &&
       out.length > 0
     ) {
-      const t = (time - this.#lo) / this.#h;
-      out[0] = (this.#c1 + t * (2 * this.#c2 + t * 3 * this.#c3)) / this.#h;
+      const tau = time - this.#lo;
+      out[0] = this.#c1 + tau * (2 * this.#c2 + tau * 3 * this.#c3);
       return out;
     }
     return this.#evaluate(time, 1, out);
@@ -308,35 +291,30 @@ export class KeyframeTrack {
 
   /**
    * Loads segment s of a 1-D vector track into the playback cache (a no-op for other tracks). The forms are those of
-   * `evaluateSegment` inside the segment: the engine's t and coefficients for Hermite, and for linear and step
-   * x_s + τ(δ + τ(0 + τ·0)) = x_s + τ·δ (τ ≥ 0, δ without −0, `straightInto`).
+   * `evaluateSegment` inside the segment: the engine's coefficients in τ for Hermite (`offsetCoefficients`), and for
+   * linear and step x_s + τ(δ + τ(0 + τ·0)) = x_s + τ·δ (τ ≥ 0, δ without −0, `straightInto`).
    */
   #cache(s: number): void {
     const d = this.#data;
     if (d.kind !== 'vector' || d.dimension !== 1 || d.count < 2) return;
     const lo = d.times[s]!;
-    const h = d.times[s + 1]! - lo;
     const interp = d.interpolation[s]!;
     const polynomial = d.segmentKind[s] === 0;
-    let hi = d.times[s + 1]!;
     if (interp === 0) {
-      // t = (time − lo)/h is monotone in time; where it rounds to 1 below t_{s+1} (h inexact), stop the cache there.
-      for (let below = nextDown(hi); below >= lo && (below - lo) / h >= 1; below = nextDown(below)) hi = below;
-      const c = d.spline.coefficients;
-      this.#c0 = c[4 * s]!;
-      this.#c1 = c[4 * s + 1]!;
-      this.#c2 = c[4 * s + 2]!;
-      this.#c3 = c[4 * s + 3]!;
+      const c = offsetCoefficients(d.spline, s, 0, cacheCoefficients);
+      this.#c0 = c[0]!;
+      this.#c1 = c[1]!;
+      this.#c2 = c[2]!;
+      this.#c3 = c[3]!;
     } else {
       const x0 = d.values[s]!;
       this.#c0 = x0;
-      this.#c1 = interp === 1 ? (d.values[s + 1]! - x0) / h + 0 : 0;
+      this.#c1 = interp === 1 ? (d.values[s + 1]! - x0) / (d.times[s + 1]! - lo) + 0 : 0;
       this.#c2 = 0;
       this.#c3 = 0;
     }
     this.#lo = polynomial ? lo : Number.NaN;
-    this.#hi = polynomial ? hi : Number.NaN;
-    this.#h = polynomial ? (interp === 0 ? h : 1) : Number.NaN;
+    this.#hi = polynomial ? d.times[s + 1]! : Number.NaN;
   }
 
   /**
@@ -346,8 +324,8 @@ export class KeyframeTrack {
    */
   valueScalar(time: number): number {
     if (typeof time === 'number' && time >= this.#lo && time < this.#hi) {
-      const t = (time - this.#lo) / this.#h;
-      return this.#c0 + t * (this.#c1 + t * (this.#c2 + t * this.#c3));
+      const tau = time - this.#lo;
+      return this.#c0 + tau * (this.#c1 + tau * (this.#c2 + tau * this.#c3));
     }
     return this.#valueScalar(time);
   }

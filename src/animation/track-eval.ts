@@ -4,11 +4,14 @@
  * A track is evaluated by the spline engine behind `HermiteSpline` (`core/spline-data.ts`, docs/design.md §2):
  * its {@link TrackData.spline} is an open spline whose knots are the key times, whose points are the values and whose
  * in/out tangents are the keys' tangents d(value)/d(time). So segment k spans [t_k, t_{k+1}], h = t_{k+1} − t_k, and a
- * time is located by the engine's knot search (`locateNear`, hinted by the cursor), which gives the local
- * t = (time − t_k)/h. Cubic Hermite segments (docs/formulas.md F1, F4) are the engine's power form in t,
- * c0 + t(c1 + t(c2 + t·c3)) with c1 = h·m⁺_k, c2 = 3(x_{k+1} − x_k) − 2c1 − h·m⁻_{k+1}, c3 = 2(x_k − x_{k+1}) + c1 +
- * h·m⁻_{k+1} (`evaluateSegment` of the engine; derivatives divided by h^order, so per second). What is the track's own
- * is layered over that engine here:
+ * time is located by the engine's knot search (`locateNear`, hinted by the cursor). Cubic Hermite segments
+ * (docs/formulas.md F1, F4) are the engine's power coefficients c0 + t(c1 + t(c2 + t·c3)), c1 = h·m⁺_k,
+ * c2 = 3(x_{k+1} − x_k) − 2c1 − h·m⁻_{k+1}, c3 = 2(x_k − x_{k+1}) + c1 + h·m⁻_{k+1}. Vector tracks evaluate them in
+ * the offset τ = time − t_k, as b0 + τ(b1 + τ(b2 + τ·b3)) with b_k = c_k/h^k (the engine's
+ * `evaluateSegmentAtOffset`), so that playback costs no division per call: within a few ulps of the spline's value
+ * in t, and every path of the track (cache, general, sampled, wrapped) gives the same doubles. Rotation tracks use
+ * the engine's t form and its derivatives for the normalization. What is the track's own is layered over that
+ * engine here:
  * - per-key interpolation: `'linear'` segments are x_k + τ·δ with τ = time − t_k and δ = (x_{k+1} − x_k)/h (slerp for
  *   rotations, `quaternion.ts`), `'step'` segments hold x_k; weighted segments (either key `'weighted'`) are Bézier
  *   segments with weighted time handles (`weighted.ts`, docs/formulas.md F16);
@@ -21,6 +24,7 @@
  */
 import {
   createSplineData,
+  evaluateSegmentAtOffset,
   type Location,
   locateNear,
   type SplineData,
@@ -57,7 +61,8 @@ export interface TrackData {
   readonly segmentKind: Uint8Array;
   /**
    * The spline the Hermite segments are evaluated from: knots `times`, points `values`, tangents `inTangents` and
-   * `outTangents` (the same arrays), open; its power coefficients are in the local t = (time − t_k)/h.
+   * `outTangents` (the same arrays), open; its power coefficients are in the local t = (time − t_k)/h (vector tracks
+   * evaluate them rescaled to τ = time − t_k).
    */
   readonly spline: SplineData;
   /** Vector: x_{n−1} − x₀ (the cycle offset). Rotation: log(q_{n−1}·q₀⁻¹), pure. */
@@ -160,8 +165,9 @@ export function evaluateInside(data: TrackData, cursor: TrackCursor, time: numbe
 
 /**
  * Evaluates derivative `order` of segment `s` at `time` ∈ [t_s, t_{s+1}] into `out[0 … d)`, without locating: at
- * t_{s+1} this is the end of segment s (the left limit), which `evaluateInside` only gives at the last key. The local
- * t = (time − t_s)/h is the one the engine's knot search computes, bit for bit.
+ * t_{s+1} this is the end of segment s (the left limit: the next key's value and in-tangent exactly), which
+ * `evaluateInside` only gives at the last key. Vector Hermite segments use τ = time − t_s; the others the local
+ * t = (time − t_s)/h of the engine's knot search.
  */
 export function evaluateSegment(data: TrackData, s: number, time: number, order: number, out: Float64Array) {
   const { count: n, dimension: d, times, values } = data;
@@ -213,13 +219,14 @@ export function evaluateSegment(data: TrackData, s: number, time: number, order:
     } else straightInto(out, values, s, d, time - t0, h, interp, order, 0);
     return;
   }
-  if (order === 1 && time === times[s + 1]!) {
-    // The left derivative at the segment's end is the in-tangent; the power form would round it.
-    for (let j = 0; j < d; j++) out[j] = data.inTangents[(s + 1) * d + j]!;
+  if (order < 2 && time === times[s + 1]!) {
+    // The segment's end is the next key and its in-tangent (the left derivative) exactly; the power form would round.
+    const ends = order === 0 ? values : data.inTangents;
+    for (let j = 0; j < d; j++) out[j] = ends[(s + 1) * d + j]!;
     return;
   }
-  // The engine's segment: at t = 1 (time = t_{s+1}) the end point itself, otherwise the power form in t.
-  splineSegment(data.spline, s, t, order, out);
+  // The engine's segment in τ = time − t_s (no division by h per call, as the 1-D playback cache evaluates it).
+  evaluateSegmentAtOffset(data.spline, s, time - t0, order, out);
 }
 
 /**

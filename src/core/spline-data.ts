@@ -166,6 +166,68 @@ export function evaluateSegment(
 }
 
 /**
+ * The power coefficients of segment `segment`, coordinate `coordinate`, in the offset τ = u − u_i instead of the
+ * local t = τ/h: x = b0 + τ(b1 + τ(b2 + τ·b3)) with b0 = c0, b1 = c1·g, b2 = c2·g·g, b3 = c3·g·g·g and g = 1/h
+ * (the same cubic, t^k·c_k = τ^k·c_k/h^k), written to `out[offset … offset + 4)`. For evaluation without a division
+ * per call, as sequential keyframe playback does; {@link evaluateSegmentAtOffset} uses exactly these expressions.
+ * Accuracy: b_k is within (k + 1) roundings of c_k/h^k (relative 2^−53 each), b0 = c0 exactly; so a value at τ is
+ * within about 10 ulps of Σ|c_k|·t^k of the t form's value.
+ * @example
+ * ```ts
+ * offsetCoefficients(data, 0, 0, new Float64Array(4)); // [c0, c1/h, c2/h², c3/h³] of segment 0, coordinate 0
+ * ```
+ */
+export function offsetCoefficients(
+  data: SplineData,
+  segment: number,
+  coordinate: number,
+  out: Float64Array,
+  offset = 0,
+): Float64Array {
+  const c = data.coefficients;
+  const j = (segment * data.dimension + coordinate) * 4;
+  const g = 1 / (data.knots[segment + 1]! - data.knots[segment]!);
+  out[offset] = c[j]!;
+  out[offset + 1] = c[j + 1]! * g;
+  out[offset + 2] = c[j + 2]! * g * g;
+  out[offset + 3] = c[j + 3]! * g * g * g;
+  return out;
+}
+
+/**
+ * Derivative `order` (0 to 3, with respect to u) of segment `segment` at the offset τ = u − u_i ∈ [0, h], from the
+ * coefficients of {@link offsetCoefficients}: b0 + τ(b1 + τ(b2 + τ·b3)), b1 + τ(2b2 + τ·3b3), 2b2 + 6τ·b3, 6b3.
+ * Unlike {@link evaluateSegment} it does not return the end point itself at τ = h (callers that need exact ends test
+ * for them). Accuracy as {@link offsetCoefficients}: a few ulps of the t form's Σ|c_k|·t^k/h^order.
+ */
+export function evaluateSegmentAtOffset(
+  data: SplineData,
+  segment: number,
+  tau: number,
+  order: number,
+  out: Float64Array,
+  offset = 0,
+): void {
+  const { dimension: d, coefficients: c } = data;
+  const g = 1 / (data.knots[segment + 1]! - data.knots[segment]!);
+  for (let k = 0, j = segment * d * 4; k < d; k++, j += 4) {
+    const b1 = c[j + 1]! * g;
+    const b2 = c[j + 2]! * g * g;
+    const b3 = c[j + 3]! * g * g * g;
+    out[offset + k] =
+      order === 0
+        ? c[j]! + tau * (b1 + tau * (b2 + tau * b3))
+        : order === 1
+          ? b1 + tau * (2 * b2 + tau * 3 * b3)
+          : order === 2
+            ? 2 * b2 + 6 * tau * b3
+            : order === 3
+              ? 6 * b3
+              : 0;
+  }
+}
+
+/**
  * The jet of segment `segment` at local t: its first, second and third derivatives with respect to t (not u; divide
  * by h, h², h³ for d/du), written to `jet` at `offset`, `offset + d` and `offset + 2d`. From the power coefficients by
  * Horner: P′ = c1 + t·(2c2 + t·3c3), P″ = 2c2 + 6c3·t, P‴ = 6c3. For curvature, frames and directions, which need

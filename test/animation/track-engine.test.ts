@@ -20,6 +20,36 @@ const splineOf = (t: KeyframeTrack) =>
     knots: t.times,
   });
 
+/**
+ * The rounding bound between the track's τ form and the spline's t form of segment k, coordinate j, derivative
+ * `order`: both are Horner evaluations of one cubic with power coefficients c (in t) or c_k/h^k (in τ). Horner is
+ * backward stable (|error| ≤ γ₆·Σ|c_k|t^k, Higham, Accuracy and Stability §5.1), the rescaled coefficients carry at
+ * most 4 roundings, and t = τ/h one more, which moves the value by at most |t·x′(t)|·2⁻⁵³ ≤ 3·Σ|c_k|·2⁻⁵³. So
+ * |τ form − t form| ≤ (6 + 6 + 4 + 3 + 1)·2⁻⁵³·Σ_k k^order·|c_k| / h^order, and 32·2⁻⁵³ leaves room for the
+ * derivative factors. A wrong coefficient or a wrong τ would miss by many orders of magnitude more.
+ */
+function roundingBound(t: KeyframeTrack, k: number, j: number, order: number): number {
+  const h = t.times[k + 1]! - t.times[k]!;
+  const p0 = t.keyValue(k)[j]!;
+  const p1 = t.keyValue(k + 1)[j]!;
+  const r0 = h * t.outTangent(k)[j]!;
+  const r1 = h * t.inTangent(k + 1)[j]!;
+  const c = [p0, r0, 3 * (p1 - p0) - 2 * r0 - r1, 2 * (p0 - p1) + r0 + r1];
+  const scale = c.reduce((sum, ck, i) => sum + Math.max(i, 1) ** order * Math.abs(ck), 0);
+  return (32 * 2 ** -53 * scale) / h ** order;
+}
+
+/** Expects the track's derivative `order` at x to be the spline's within `roundingBound`, coordinate by coordinate. */
+function expectWithinRounding(track: KeyframeTrack, x: number, order: number, got: Float64Array, want: Float64Array) {
+  const k = track.locate(x);
+  for (let j = 0; j < want.length; j++) {
+    const bound = roundingBound(track, k, j, order);
+    if (!(Math.abs(got[j]! - want[j]!) <= bound)) {
+      throw new Error(`order ${order} at time ${x}, coordinate ${j}: ${got[j]} vs ${want[j]}, bound ${bound}`);
+    }
+  }
+}
+
 /** Times inside [t₀, t_{n−1}]: the keys, random times, and the doubles next to each interior key. */
 function insideTimes(r: R, times: number[]): number[] {
   const xs = [...times];
@@ -29,10 +59,10 @@ function insideTimes(r: R, times: number[]): number[] {
 }
 
 describe('keyframe tracks evaluate through the spline engine of HermiteSpline', () => {
-  // The track's Hermite segments are the spline's segments: the same located t, the same power coefficients and the
-  // same Horner forms (core/spline-data.ts). So the results are equal bit for bit, not just close; a second engine
-  // with its own coefficients (e.g. in τ = time − t_k) would differ in the last bits at most of these times.
-  test('a Hermite vector track equals the HermiteSpline on its keys and tangents, bit for bit', () =>
+  // The track's Hermite segments are the spline's segments: the same knot search and the same power coefficients
+  // (core/spline-data.ts), evaluated in τ = time − t_k with c_k/h^k (no division per call) instead of in t. So the
+  // results agree within the rounding bound of the two Horner forms, and key times give the keys exactly.
+  test('a Hermite vector track equals the HermiteSpline on its keys and tangents, within rounding', () =>
     withSeed(SEED, () => {
       const r = rng(SEED);
       const modes: TangentMode[] = ['auto', 'auto-clamped', 'smooth', 'linear', 'flat', 'free', 'broken'];
@@ -52,26 +82,31 @@ describe('keyframe tracks evaluate through the spline engine of HermiteSpline', 
         const spline = splineOf(track);
         const out = new Float64Array(d);
         for (const x of insideTimes(r, times)) {
-          expect(Array.from(track.value(x))).toEqual(Array.from(spline.point(x, out)));
-          expect(Array.from(track.acceleration(x))).toEqual(Array.from(spline.derivative(x, 2, out)));
-          // At the last key the track's velocity is the in-tangent exactly (its left derivative); the spline's is the
-          // power form there, within rounding.
-          if (x === times[n - 1]) continue;
-          expect(Array.from(track.velocity(x))).toEqual(Array.from(spline.derivative(x, 1, out)));
+          const k = times.indexOf(x);
+          if (k >= 0) expect(Array.from(track.value(x))).toEqual(Array.from(track.keyValue(k)));
+          expectWithinRounding(track, x, 0, track.value(x), spline.point(x, out));
+          expectWithinRounding(track, x, 2, track.acceleration(x), spline.derivative(x, 2, out));
+          // At the last key the track's velocity is the in-tangent exactly (its left derivative).
+          if (x === times[n - 1]) {
+            expect(Array.from(track.velocity(x))).toEqual(Array.from(track.inTangent(n - 1)));
+            continue;
+          }
+          expectWithinRounding(track, x, 1, track.velocity(x), spline.derivative(x, 1, out));
         }
         if (d === 1) {
-          // The 1-D playback path reads the same engine: value(time, out) and valueScalar equal the spline too.
+          // The 1-D playback path (cache, valueScalar) gives the general path's doubles exactly.
           const one = new Float64Array(1);
           for (const x of insideTimes(r, times)) {
-            const p = spline.point(x, out)[0]!;
+            const p = track.value(x)[0]!;
             expect(track.value(x, one)[0]).toBe(p);
             expect(track.valueScalar(x)).toBe(p);
+            expect(track.velocity(x, one)[0]).toBe(track.velocity(x)[0]);
           }
         }
       }
     }));
 
-  test('the Hermite segments of a mixed track are the spline’s; linear and step segments keep x_k + τ·δ and x_k', () =>
+  test('the Hermite segments of a mixed track are the spline’s (within rounding); linear and step segments keep x_k + τ·δ and x_k', () =>
     withSeed(SEED + 1, () => {
       const r = rng(SEED + 1);
       const kinds: Interpolation[] = ['hermite', 'linear', 'step'];
@@ -87,9 +122,10 @@ describe('keyframe tracks evaluate through the spline engine of HermiteSpline', 
           const x = r.uniform(times[0]!, times[n - 1]!);
           const k = track.locate(x);
           const tau = x - times[k]!;
+          if (interpolation[k] === 'hermite') expectWithinRounding(track, x, 0, track.value(x), spline.point(x));
           const expected =
             interpolation[k] === 'hermite'
-              ? spline.point(x)[0]!
+              ? track.value(x)[0]!
               : interpolation[k] === 'linear'
                 ? values[k]! + tau * ((values[k + 1]! - values[k]!) / (times[k + 1]! - times[k]!))
                 : values[k]!;
@@ -117,11 +153,12 @@ describe('keyframe tracks evaluate through the spline engine of HermiteSpline', 
       }
     }));
 
-  test('the 1-D playback cache agrees with the engine where t rounds to 1 just below a key', () =>
+  test('just below a key, where t = (time − t₀)/h rounds to 1, the τ form stays inside the segment', () =>
     withSeed(SEED + 3, () => {
-      // With h = t₁ − t₀ inexact, (time − t₀)/h can round to 1 for the double just below t₁; the engine then returns
-      // the end point itself (its t = 1 branch), so the cache must hand that time to the general path. These key
-      // pairs were found by search: for each, (t₁⁻ − t₀)/h === 1 with t₁⁻ the largest double below t₁.
+      // With h = t₁ − t₀ inexact, (time − t₀)/h can round to 1 for the double just below t₁ (where the t form returns
+      // the end point itself). The τ form has no such rounding: the 1-D cache, valueScalar and the 2-D general path
+      // give the same doubles there, within rounding of the end point. Key pairs found by search: for each,
+      // (t₁⁻ − t₀)/h === 1 with t₁⁻ the largest double below t₁.
       const pairs = [
         [-0.006283094894703585, 0.057579833552841374, 0.05757983355284137],
         [-17.645125652160843, 22.302527467537956, 22.302527467537953],
@@ -149,7 +186,8 @@ describe('keyframe tracks evaluate through the spline engine of HermiteSpline', 
           expect(one.value(below, out)[0]).toBe(expected);
           expect(one.valueScalar(below)).toBe(expected);
           expect(one.velocity(below, out)[0]).toBe(two.velocity(below)[0]);
-          expect(expected).toBe(values[1]); // the engine's end point
+          // One ulp of time below t₁ the value is the end point's within rounding (|x′|·ulp(t₁) ≤ 50·2⁻⁴⁸ here).
+          expect(Math.abs(expected - values[1]!)).toBeLessThanOrEqual(roundingBound(one, 0, 0, 0) + 50 * 2 ** -48);
         }
       }
     }));
