@@ -45,21 +45,54 @@ export function buildKurbo() {
  * typed arrays are written as plain arrays. Returns the parsed output, or `{ skipped }`.
  */
 export function runKurbo(input) {
+  const session = kurboSession(input);
+  if (session.skipped) return session;
+  try {
+    return session.run();
+  } catch (error) {
+    return { skipped: error.message };
+  } finally {
+    session.close();
+  }
+}
+
+/** One round of a peer's timing: a short warm-up (the process is new), one round of ≥ 60 ms. */
+export const ONE_ROUND = { warmupMs: 100, warmupOps: 2, rounds: 1, minRoundMs: 60, maxRepsPerRound: 10_000 };
+
+/**
+ * The input written once; `run(override)` runs the program with `override` (an object whose keys replace the
+ * input's: `timing`, `accuracies`, …) and returns the parsed output (throws with the program's message on failure).
+ * `measured(override, pick)` is a case for `timeCases`: each round runs the program once with ONE_ROUND timing (plus
+ * `override`), keeps the output in `.last` and reports `pick(output).ms`. `close()` removes the files.
+ */
+export function kurboSession(input) {
   const b = buildKurbo();
   if (b.skipped) return b;
   const dir = mkdtempSync(join(tmpdir(), 'hermite-kurbo-'));
-  try {
-    const plain = (_k, v) => (ArrayBuffer.isView(v) ? Array.from(v) : v);
-    writeFileSync(join(dir, 'in.json'), JSON.stringify(input, plain));
-    execFileSync(b.exe, [join(dir, 'in.json'), join(dir, 'out.json')], { stdio: 'pipe' });
+  const plain = (_k, v) => (ArrayBuffer.isView(v) ? Array.from(v) : v);
+  writeFileSync(join(dir, 'in.json'), JSON.stringify(input, plain));
+  const run = (override) => {
+    const args = [join(dir, 'in.json'), join(dir, 'out.json')];
+    if (override) args.push(JSON.stringify(override));
+    try {
+      execFileSync(b.exe, args, { stdio: 'pipe' });
+    } catch (error) {
+      throw new Error(`kurbo peer failed on ${input.command}: ${String(error.stderr || error.message).split('\n')[0]}`);
+    }
     return JSON.parse(readFileSync(join(dir, 'out.json'), 'utf8'));
-  } catch (error) {
-    return {
-      skipped: `kurbo peer failed on ${input.command}: ${String(error.stderr || error.message).split('\n')[0]}`,
+  };
+  const measured = (name, override = {}, pick = (o) => o) => {
+    const c = {
+      name,
+      last: undefined,
+      measure: () => {
+        c.last = pick(run({ timing: ONE_ROUND, ...override }));
+        return c.last.ms;
+      },
     };
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
+    return c;
+  };
+  return { run, measured, close: () => rmSync(dir, { recursive: true, force: true }) };
 }
 
 /** The label of the peer in the table. */

@@ -47,13 +47,16 @@ export function timeOp(op, settings, prepare = undefined, overrides = {}) {
  * Times several cases interleaved: after each case's warm-up, every round runs every case once (the order rotating
  * from round to round), so that a load spike on a shared machine hits all cases alike and the ratios between them
  * stay meaningful. Each case: { name, op(state), prepare?() → state, overrides? } (overrides of minRoundMs,
- * maxRepsPerRound, warmupMs, warmupOps for that case; `rounds` is common).
+ * maxRepsPerRound, warmupMs, warmupOps for that case; `rounds` is common). A case measured elsewhere (another
+ * process: kurbo, C) has `measure()` → milliseconds per op instead of `op`: it is called once per round, in the same
+ * rotation, and does its own warm-up.
  * @returns {Record<string, { ms: number, roundsMs: number[] }>} the median milliseconds per op of each case.
  */
 export function timeCases(cases, settings) {
   const now2 = () => Number(process.hrtime.bigint()) / 1e6;
   const config = cases.map((c) => ({ ...settings, ...(c.overrides ?? {}) }));
   cases.forEach((c, i) => {
+    if (c.measure) return;
     const s = config[i];
     const start = now2();
     for (let k = 0; k < s.warmupOps || now2() - start < s.warmupMs; k++) c.op(c.prepare?.());
@@ -64,6 +67,10 @@ export function timeCases(cases, settings) {
       const i = (j + r) % cases.length;
       const c = cases[i];
       const s = config[i];
+      if (c.measure) {
+        rounds[i].push(c.measure());
+        continue;
+      }
       let total = 0;
       let reps = 0;
       do {

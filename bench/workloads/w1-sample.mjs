@@ -1,6 +1,9 @@
 // W1 dense sampling: N points evenly spaced in u over the whole spline.
 //   ours: spline.sample(N, out) · three: CatmullRomCurve3.getPoint(j/(N−1), target) · bezier-js: compute(t) on the
-//   segment's Bezier · paper: curve.getPointAtTime(t) on the path's Curve · C: the same loop compiled with cc -O3.
+//   segment's Bezier · paper: curve.getPointAtTime(t) on the path's Curve · kurbo: CubicBez::eval(t) on the
+//   segment (bench/kurbo) · C: the same loop compiled with cc -O3.
+// Out of cache: 1,000,000 points (16 MB out) for ours (sample(), and the same loop writing two arrays xs, ys) and
+// C's loop, interleaved and as a structure of arrays.
 // Error: the largest distance of any returned point from the double-double reference point at the exact
 // u_j = j·999/(N − 1).
 import { execFileSync } from 'node:child_process';
@@ -19,6 +22,7 @@ import {
   threeCurve,
   versionOf,
 } from '../lib/geometry.mjs';
+import { kurboLabel, kurboSession } from '../lib/kurbo.mjs';
 import { rate, row, sig, times, verdict } from '../lib/report.mjs';
 import { timeCases } from '../lib/timing.mjs';
 
@@ -29,7 +33,7 @@ function maxDistance(a, b, count) {
 }
 
 /** The C comparison: compile bench/c/sample.c with cc -O3 and run it on our coefficients. Undefined if no cc. */
-function runC(g, count, rounds, ours) {
+function runC(g, count, rounds, ours, layout = 'interleaved') {
   let dir;
   try {
     execFileSync('cc', ['--version'], { stdio: 'ignore' });
@@ -69,9 +73,11 @@ function runC(g, count, rounds, ours) {
       Buffer.from(end.buffer, end.byteOffset, end.byteLength),
     ]);
     writeFileSync(join(dir, 'in.bin'), input);
-    const ns = Number(execFileSync(exe, [join(dir, 'in.bin'), join(dir, 'out.bin')], { encoding: 'utf8' }));
+    const extra = layout === 'soa' ? ['soa'] : [];
+    const ns = Number(execFileSync(exe, [join(dir, 'in.bin'), join(dir, 'out.bin'), ...extra], { encoding: 'utf8' }));
     const bytes = readFileSync(join(dir, 'out.bin'));
-    const out = new Float64Array(bytes.buffer, bytes.byteOffset, count * 2);
+    let out = new Float64Array(bytes.buffer, bytes.byteOffset, count * 2);
+    if (layout === 'soa') out = interleave(out.subarray(0, count), out.subarray(count), count);
     const compiler = execFileSync('cc', ['--version'], { encoding: 'utf8' }).split('\n')[0];
     return { ms: ns / 1e6, out: Float64Array.from(out), compiler, identical: maxDistance(out, ours, count) };
   } catch (error) {
@@ -79,6 +85,141 @@ function runC(g, count, rounds, ours) {
   } finally {
     if (dir) rmSync(dir, { recursive: true, force: true });
   }
+}
+
+/** xs, ys → x0 y0 x1 y1 … */
+function interleave(xs, ys, count) {
+  const out = new Float64Array(2 * count);
+  for (let j = 0; j < count; j++) {
+    out[2 * j] = xs[j];
+    out[2 * j + 1] = ys[j];
+  }
+  return out;
+}
+
+/**
+ * The structure-of-arrays variant of ours: sample()'s loop (the library's power coefficients, one pass per segment,
+ * the same arithmetic, so bit-identical points) writing xs[j] and ys[j]. Written here, from the public API, not a
+ * library call (bench/README.md says why).
+ */
+function soaSampler(spline) {
+  const knots = spline.knots;
+  const segments = spline.segmentCount;
+  const c = new Float64Array(8 * segments);
+  for (let s = 0; s < segments; s++) {
+    const h = knots[s + 1] - knots[s];
+    const p0 = spline.knotPoint(s);
+    const p1 = spline.knotPoint(s + 1);
+    const m0 = spline.outTangent(s);
+    const m1 = spline.inTangent(s + 1);
+    for (let k = 0; k < 2; k++) {
+      const r0 = h * m0[k];
+      const r1 = h * m1[k];
+      const o = 8 * s + 4 * k;
+      c[o] = p0[k];
+      c[o + 1] = r0;
+      c[o + 2] = 3 * (p1[k] - p0[k]) - 2 * r0 - r1;
+      c[o + 3] = 2 * (p0[k] - p1[k]) + r0 + r1;
+    }
+  }
+  const end = spline.knotPoint(segments);
+  return (count, xs, ys) => {
+    const last = segments;
+    const u0 = knots[0];
+    const step = (knots[last] - u0) / (count - 1);
+    let j = 0;
+    for (let s = 0; s < last && j < count - 1; s++) {
+      const start = knots[s];
+      const stop = s === last - 1 ? Number.POSITIVE_INFINITY : knots[s + 1];
+      const h = knots[s + 1] - start;
+      const b = 8 * s;
+      const a0 = c[b];
+      const a1 = c[b + 1];
+      const a2 = c[b + 2];
+      const a3 = c[b + 3];
+      const b0 = c[b + 4];
+      const b1 = c[b + 5];
+      const b2 = c[b + 6];
+      const b3 = c[b + 7];
+      for (; j < count - 1; j++) {
+        const u = u0 + j * step;
+        if (u >= stop) break;
+        const t = (u - start) / h;
+        xs[j] = a0 + t * (a1 + t * (a2 + t * a3));
+        ys[j] = b0 + t * (b1 + t * (b2 + t * b3));
+      }
+    }
+    xs[count - 1] = end[0];
+    ys[count - 1] = end[1];
+  };
+}
+
+/** The reference points, double-double at the exact u_j = j·segments/(count − 1). */
+function truthPoints(reference, segments, count) {
+  const truth = new Float64Array(2 * count);
+  for (let j = 0; j < count; j++) {
+    const { s, t } = reference.localDD(j * segments, count - 1);
+    reference.pointDD(s, t, truth, 2 * j);
+  }
+  return truth;
+}
+
+/** W1 out of cache: ours (sample() and the SoA loop) against C's loop, interleaved and SoA, at `count` points. */
+function outOfCache(g, count, timing, notes) {
+  const { spline, segments, reference } = g;
+  const workload = `W1 dense sampling (${count.toLocaleString('en-US')} pts, out of cache)`;
+  const truth = truthPoints(reference, segments, count);
+  const ours = new Float64Array(2 * count);
+  const xs = new Float64Array(count);
+  const ys = new Float64Array(count);
+  const soa = soaSampler(spline);
+  const t = timeCases(
+    [
+      { name: 'sample', op: () => spline.sample(count, ours) },
+      { name: 'soa', op: () => soa(count, xs, ys) },
+    ],
+    timing,
+  );
+  const eSample = maxDistance(ours, truth, count);
+  const soaFlat = interleave(xs, ys, count);
+  const rows = [];
+  const cInter = runC(g, count, timing.rounds, ours);
+  const cSoa = runC(g, count, timing.rounds, ours, 'soa');
+  const goal = (ms) => {
+    if (cSoa.skipped) return { goal: '—', met: null };
+    const r = cSoa.ms / ms;
+    return { goal: verdict(`≥ 0.6× C's SoA loop: ${times(r)}`, r >= 0.6), met: r >= 0.6 };
+  };
+  rows.push({
+    workload,
+    library: 'hermite (sample, interleaved x y)',
+    throughput: rate(count, t.sample.ms, 'pts'),
+    error: `${sig(eSample)} max |Δ|`,
+    ...goal(t.sample.ms),
+  });
+  rows.push({
+    workload,
+    library: "hermite's loop writing xs, ys (SoA; in the bench, not a library call)",
+    throughput: rate(count, t.soa.ms, 'pts'),
+    error: `${sig(maxDistance(soaFlat, truth, count))} max |Δ| (max |SoA − sample| = ${sig(maxDistance(soaFlat, ours, count))})`,
+    ...goal(t.soa.ms),
+  });
+  for (const [c, label] of [
+    [cInter, 'interleaved x y'],
+    [cSoa, 'SoA: xs, ys'],
+  ]) {
+    if (c.skipped) {
+      notes.push(`C comparison at ${count.toLocaleString('en-US')} points skipped: ${c.skipped}.`);
+      continue;
+    }
+    rows.push({
+      workload,
+      library: `C -O3, same loop, ${label}`,
+      throughput: rate(count, c.ms, 'pts'),
+      error: `${sig(maxDistance(c.out, truth, count))} max |Δ| (max |C − ours| = ${sig(c.identical)})`,
+    });
+  }
+  return rows;
 }
 
 export async function run({ quick, timing }) {
@@ -89,12 +230,7 @@ export async function run({ quick, timing }) {
   const notes = [];
   const rows = [];
 
-  // The reference points, double-double at the exact u_j.
-  const truth = new Float64Array(2 * count);
-  for (let j = 0; j < count; j++) {
-    const { s, t } = reference.localDD(j * segments, count - 1);
-    reference.pointDD(s, t, truth, 2 * j);
-  }
+  const truth = truthPoints(reference, segments, count);
 
   // Each library's loop is its own function literal (its own call sites and type feedback); they are timed
   // interleaved, round by round.
@@ -172,7 +308,12 @@ export async function run({ quick, timing }) {
     });
   } else notes.push('paper is not installed: skipped.');
 
+  const session = kurboSession({ command: 'eval', beziers, count });
+  const kurboCase = session.skipped ? undefined : session.measured('kurbo');
+  if (kurboCase) cases.push(kurboCase);
+  else notes.push(session.skipped);
   const t = timeCases(cases, timing);
+  session.close?.();
   const tOurs = t.hermite;
   const eOurs = maxDistance(ours, truth, count);
   const tThree = t.three;
@@ -225,6 +366,16 @@ export async function run({ quick, timing }) {
       `near u = ${segments}, times the speed).`,
   );
 
+  if (kurboCase) {
+    const k = t.kurbo;
+    rows.push({
+      library: kurboLabel('CubicBez::eval on the segment; Rust, own process, one run per round'),
+      throughput: rate(count, k.ms, 'pts'),
+      error: `${sig(maxDistance(kurboCase.last.points, truth, count))} max |Δ|`,
+      goal: `(hermite is ${times(k.ms / tOurs.ms)} this)`,
+    });
+  }
+
   const c = runC(g, count, timing.rounds, ours);
   let goalC = '';
   if (c.skipped) notes.push(`C comparison skipped: ${c.skipped}.`);
@@ -258,5 +409,7 @@ export async function run({ quick, timing }) {
     goal: goals.join('; '),
     met,
   });
-  return { title, rows: rows.map((r) => row({ workload: title, ...r })), notes };
+  const big = quick ? 20_000 : 1_000_000;
+  const outRows = outOfCache(g, big, timing, notes);
+  return { title, rows: [...rows.map((r) => row({ workload: title, ...r })), ...outRows.map((r) => row(r))], notes };
 }

@@ -1,4 +1,4 @@
-//! The kurbo peer of Hermite's benchmark. Usage: `hermite-kurbo-peer <input.json> <output.json>`.
+//! The kurbo peer of Hermite's benchmark. Usage: `hermite-kurbo-peer <input.json> <output.json> [override-json]`.
 //!
 //! One command per call (`"command"` in the input): eval, arclen, inv_arclen, nearest, flatten, offset, fit. Each
 //! runs kurbo's own calls the way a kurbo user writes them, times them like `bench/lib/timing.mjs` (warm-up, rounds,
@@ -402,11 +402,21 @@ fn fit(input: &Value, t: &Timing) -> Value {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    if args.len() != 3 {
-        fail("usage: hermite-kurbo-peer <input.json> <output.json>");
+    if args.len() != 3 && args.len() != 4 {
+        fail("usage: hermite-kurbo-peer <input.json> <output.json> [override-json]");
     }
     let text = std::fs::read_to_string(&args[1]).unwrap_or_else(|e| fail(&format!("cannot read {}: {e}", args[1])));
-    let input: Value = serde_json::from_str(&text).unwrap_or_else(|e| fail(&format!("input is not JSON: {e}")));
+    let mut input: Value = serde_json::from_str(&text).unwrap_or_else(|e| fail(&format!("input is not JSON: {e}")));
+    // The optional third argument: a JSON object whose keys replace the input's (the timing, one accuracy, …), so
+    // that the bench writes the geometry once and runs one round at a time, interleaved with its own cases.
+    if let Some(extra) = args.get(3) {
+        let extra: Value = serde_json::from_str(extra).unwrap_or_else(|e| fail(&format!("override is not JSON: {e}")));
+        if let (Value::Object(m), Value::Object(e)) = (&mut input, extra) {
+            m.extend(e);
+        } else {
+            fail("input and override must be JSON objects");
+        }
+    }
     let command = input.get("command").and_then(Value::as_str).unwrap_or_else(|| fail("input: no \"command\""));
     let timing = Timing::from(input.get("timing"));
     let mut output = match command {
