@@ -1,6 +1,8 @@
 // W3 1,001 points evenly spaced by arc length (1,000 equal arcs).
-//   ours: sampleByLength(1001, out, 1e-11) · three: getSpacedPoints(1000) (default arcLengthDivisions = 200, and
-//   100 per segment) · paper: path.getPointAt(j·L/1000).
+//   ours: sampleByLength(1001, out) at the default accuracy (1e-9; the goal's row) and at 1e-11 · three:
+//   getSpacedPoints(1000) (default arcLengthDivisions = 200, and 100 per segment) · paper: path.getPointAt(j·L/1000)
+//   · kurbo: per segment arclen(a) (the table), then inv_arclen(s − start, a) and eval, at a = 1e-9 and 1e-11, cold
+//   (bench/kurbo, its own process, one run per round).
 // Each library is timed cold (fresh objects: the arc-length tables are built inside the timing) and warm (repeat
 // on the same object, tables cached).
 // Error: chord-independent spacing error. Each returned point's parameter is recovered from the point itself
@@ -16,6 +18,7 @@ import {
   threeCurve,
   versionOf,
 } from '../lib/geometry.mjs';
+import { kurboLabel, kurboSession } from '../lib/kurbo.mjs';
 import { rate, row, sig, times, verdict } from '../lib/report.mjs';
 import { timeCases } from '../lib/timing.mjs';
 
@@ -50,7 +53,14 @@ export async function run({ quick, timing }) {
 
   const slow = quick ? {} : { minRoundMs: 20 };
   const out = new Float64Array(2 * count);
+  const outDefault = new Float64Array(2 * count);
   const cases = [
+    {
+      name: 'hermite default cold',
+      op: (s) => s.sampleByLength(count, outDefault),
+      prepare: () => freshSpline(spline),
+    },
+    { name: 'hermite default warm', op: () => spline.sampleByLength(count, outDefault) },
     { name: 'hermite cold', op: (s) => s.sampleByLength(count, out, ACCURACY), prepare: () => freshSpline(spline) },
     { name: 'hermite warm', op: () => spline.sampleByLength(count, out, ACCURACY) },
   ];
@@ -113,13 +123,39 @@ export async function run({ quick, timing }) {
     );
   } else notes.push('paper is not installed: skipped.');
 
+  const session = kurboSession({ command: 'inv_arclen', beziers, count, accuracies: [1e-9, ACCURACY] });
+  const kurboCases = [];
+  if (session.skipped) notes.push(session.skipped);
+  else {
+    for (const a of [1e-9, ACCURACY]) {
+      kurboCases.push(session.measured(`kurbo ${a}`, { accuracies: [a] }, (o) => ({ a, ...o.results[0] })));
+    }
+    cases.push(...kurboCases);
+  }
+
   const t = timeCases(cases, timing);
-  const tCold = t['hermite cold'];
-  const tWarm = t['hermite warm'];
-  const eOurs = spacingError(out);
+  session.close?.();
+  const tCold = t['hermite default cold'];
+  const tWarm = t['hermite default warm'];
+  const eOurs = spacingError(outDefault);
+  const eTight = spacingError(out);
   notes.push(
-    `hermite: spacing error ${sig(eOurs.worst)} with accuracy ${ACCURACY}; largest |s_j − j·L/${arcs}| = ${sig(eOurs.worstPosition)}.`,
+    `hermite: spacing error ${sig(eOurs.worst)} at the default accuracy (1e-9), ${sig(eTight.worst)} with accuracy ` +
+      `${ACCURACY}; largest |s_j − j·L/${arcs}| = ${sig(eOurs.worstPosition)} and ${sig(eTight.worstPosition)}.`,
   );
+  rows.push({
+    library: `hermite (sampleByLength, accuracy ${ACCURACY})`,
+    throughput: both(t['hermite cold'], t['hermite warm']),
+    error: eTight.text,
+  });
+  for (const c of kurboCases) {
+    const k = c.last;
+    rows.push({
+      library: kurboLabel(`arclen + inv_arclen(·, ${k.a}) per segment, cold; Rust, own process`),
+      throughput: `${rate(count, t[c.name].ms, 'pts')} cold`,
+      error: spacingError(Float64Array.from(k.points)).text,
+    });
+  }
   for (const peer of peers) {
     const flat = new Float64Array(2 * count);
     peer.got.forEach((p, j) => {
@@ -137,7 +173,7 @@ export async function run({ quick, timing }) {
   const warmRate = (count / tWarm.ms) * 1000;
   const met = eOurs.worst <= 1e-10 && coldRate >= 1e6 && warmRate >= 1e6;
   rows.unshift({
-    library: `hermite (sampleByLength, accuracy ${ACCURACY})`,
+    library: 'hermite (sampleByLength, default accuracy 1e-9)',
     throughput: both(tCold, tWarm),
     error: eOurs.text,
     goal: [

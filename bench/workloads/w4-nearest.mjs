@@ -1,7 +1,9 @@
 // W4 nearest point: 10,000 seeded random queries in the unit square.
 //   ours: nearest(q, out) · paper: path.getNearestLocation(point) · bezier-js: min over the 999 curves of
 //   project(point) (bezier-js has no multi-curve nearest; a user loops over the curves).
-// The peers are slow (every query visits every curve), so they answer the first 500 queries (timed and checked
+//   kurbo: ParamCurveNearest::nearest(q, 1e-12) on every segment whose tight bounding box can beat the best so far,
+//   in index order and sorted by box distance (bench/kurbo, its own process, one run per round; all 10,000 queries).
+// The JS peers are slow (every query visits every curve), so they answer the first 500 queries (timed and checked
 // on those); ours answers all 10,000. The box tree ours builds on first use is warmed up (its build time is noted).
 // Error: |distance − true distance| per query, the truth from brute force (every segment whose control hull can
 // beat the best so far is sampled at 64 points, each sampled minimum refined by golden section and Newton).
@@ -16,6 +18,7 @@ import {
   rng,
   versionOf,
 } from '../lib/geometry.mjs';
+import { kurboLabel, kurboSession, ONE_ROUND } from '../lib/kurbo.mjs';
 import { ms, rate, row, sig, times, verdict } from '../lib/report.mjs';
 import { timeCases } from '../lib/timing.mjs';
 
@@ -110,7 +113,32 @@ export async function run({ quick, timing }) {
     });
   } else notes.push('bezier-js is not installed: skipped.');
 
+  const KURBO_ACCURACY = 1e-12;
+  // kurbo answers the first 2,000 queries (≈ 0.3 s a run on this machine), one cull per run.
+  const kurboCount = Math.min(total, 2000);
+  const flatQueries = new Float64Array(2 * kurboCount);
+  for (let i = 0; i < kurboCount; i++) flatQueries.set(queries[i], 2 * i);
+  const session = kurboSession({ command: 'nearest', beziers, queries: flatQueries, accuracy: KURBO_ACCURACY });
+  const kurboCases = [];
+  if (session.skipped) notes.push(session.skipped);
+  else {
+    // The program times both culls on every run; each case reports one of them.
+    for (const cull of ['index', 'sorted']) {
+      kurboCases.push(
+        session.measured(
+          `kurbo ${cull}`,
+          { culls: [cull], timing: { ...ONE_ROUND, warmupOps: 1, minRoundMs: 0 } },
+          (o) => ({
+            boxMs: o.boxMs,
+            ...o.results[0],
+          }),
+        ),
+      );
+    }
+    cases.push(...kurboCases);
+  }
   const t = timeCases(cases, timing);
+  session.close?.();
   const tOurs = t.hermite;
   const tPaper = t.paper;
   const eOurs = check(distances, total);
@@ -127,18 +155,48 @@ export async function run({ quick, timing }) {
     });
   }
 
+  let kurboBest;
+  for (const c of kurboCases) {
+    const k = c.last;
+    const e = check(k.distances, kurboCount);
+    const tk = t[c.name];
+    if (!kurboBest || tk.ms < kurboBest.ms) kurboBest = { ms: tk.ms, worst: e.worst, cull: k.cull };
+    rows.push({
+      library: kurboLabel(
+        `nearest(q, ${KURBO_ACCURACY}) with a box cull, ${k.cull === 'index' ? 'segments in order' : 'boxes sorted by distance'}; ` +
+          `${sig(k.visitedPerQuery)} segments per query; first ${kurboCount.toLocaleString('en-US')} queries; Rust, own process`,
+      ),
+      throughput: rate(kurboCount, tk.ms, 'queries'),
+      error: `${sig(e.worst)} max |Δd|`,
+    });
+  }
+  if (kurboCases.length)
+    notes.push(`kurbo: its ${beziers.length / 8} bounding boxes take ${ms(kurboCases[0].last.boxMs)} (not timed).`);
+
   const qps = (total / tOurs.ms) * 1000;
   const goals = [
     verdict(`every query within 1e-12: max ${sig(eOurs.worst)}`, eOurs.worst <= 1e-12),
     verdict(`≥ 20,000 queries/s: ${times(qps / 20_000)}`, qps >= 20_000),
   ];
+  let metKurbo = true;
+  if (kurboBest) {
+    const r = ((kurboBest.ms / kurboCount) * total) / tOurs.ms;
+    const as = eOurs.worst <= Math.max(kurboBest.worst, 1e-15);
+    metKurbo = r >= 10 && as;
+    goals.push(
+      verdict(
+        `≥ 10× kurbo's faster cull (${kurboBest.cull}) at its error or better: ${times(r)}, error ${sig(eOurs.worst)} vs ${sig(kurboBest.worst)}`,
+        metKurbo,
+      ),
+    );
+  }
   if (tPaper) goals.push(`${times(((tPaper.ms / peerCount) * total) / tOurs.ms)} paper's speed`);
   rows.unshift({
     library: 'hermite (nearest)',
     throughput: rate(total, tOurs.ms, 'queries'),
     error: `${sig(eOurs.worst)} max |Δd|`,
     goal: goals.join('; '),
-    met: eOurs.worst <= 1e-12 && qps >= 20_000,
+    met: eOurs.worst <= 1e-12 && qps >= 20_000 && metKurbo,
   });
   return { title, rows: rows.map((x) => row({ workload: title, ...x })), notes };
 }

@@ -1,9 +1,11 @@
 // W5 flatten to 0.25 px: the geometry scaled to 1000 px (same seed), flattened by ours (flatten(0.25, sink) into a
-// typed array) and paper (path.flatten(0.25) on a fresh clone).
+// typed array), paper (path.flatten(0.25) on a fresh clone) and kurbo (kurbo::flatten(&path, 0.25, callback) into a
+// Vec; bench/kurbo, its own process, one run per round).
 // Error: the Hausdorff distance, both directions, between each polyline edge and the curve piece between its end
 // vertices (vertex parameters recovered from the vertices; dense sampling with golden-section refinement), the
 // maximum over edges; it bounds the global Hausdorff distance from above.
 import { buildGeometry, loadPaper, paperPath, randomPoints, versionOf } from '../lib/geometry.mjs';
+import { kurboLabel, kurboSession } from '../lib/kurbo.mjs';
 import { ms, row, sig, times, verdict } from '../lib/report.mjs';
 import { timeCases } from '../lib/timing.mjs';
 
@@ -54,14 +56,21 @@ export async function run({ quick, timing }) {
       prepare: () => template.clone({ insert: false }),
     });
   } else notes.push('paper is not installed: skipped.');
+  const session = kurboSession({ command: 'flatten', beziers, tolerance: TOLERANCE });
+  const kurboCase = session.skipped ? undefined : session.measured('kurbo');
+  if (kurboCase) cases.push(kurboCase);
+  else notes.push(session.skipped);
   const t = timeCases(cases, timing);
+  session.close?.();
   const tOurs = t.hermite;
   // The last run of ours wrote the buffer; run once more so that it holds exactly our polyline.
   n = 0;
   emitted = spline.flatten(TOLERANCE, sink);
   const ours = buffer.slice(0, 2 * n);
-  const hausdorff = (flat, count) => {
-    const { us, offCurve, maxMiss } = reference.recoverParameters(flat, count, 1e-6);
+  // Vertices on the curve (ours, paper's) get their parameters back at 1e-6; kurbo's lie on its quadratic
+  // approximations, within the tolerance of the curve, so they are matched at the tolerance.
+  const hausdorff = (flat, count, onCurve = 1e-6) => {
+    const { us, offCurve, maxMiss } = reference.recoverParameters(flat, count, onCurve);
     const h = reference.polylineHausdorff(flat, count, us);
     return { ...h, us, max: Math.max(h.curveToPolyline, h.polylineToCurve), offCurve, maxMiss };
   };
@@ -96,6 +105,24 @@ export async function run({ quick, timing }) {
     });
   }
 
+  let pKurbo;
+  if (kurboCase) {
+    const k = kurboCase.last;
+    const h = hausdorff(Float64Array.from(k.points), k.count, TOLERANCE);
+    if (h.max > TOLERANCE) {
+      notes.push(
+        `kurbo misses its tolerance: ${sig(h.max, 4)} px > ${TOLERANCE} px (its vertices lie on its quadratic ` +
+          `approximations, up to ${sig(h.maxMiss ?? 0, 3)} px off the curve; the error is on its edges).`,
+      );
+    }
+    pKurbo = { ms: t.kurbo.ms, count: k.count };
+    rows.push({
+      library: kurboLabel('kurbo::flatten; Rust, own process'),
+      throughput: `${ms(t.kurbo.ms)}, ${k.count.toLocaleString('en-US')} points`,
+      error: describe(h),
+    });
+  }
+
   const within = hOurs.max <= TOLERANCE * (1 + 1e-12);
   const goals = [verdict(`within ${TOLERANCE} px: ${sig(hOurs.max, 4)}`, within)];
   let met = within;
@@ -104,6 +131,13 @@ export async function run({ quick, timing }) {
     const faster = tOurs.ms < pPaper.ms;
     goals.push(verdict(`fewer points than paper: ${sig(emitted / pPaper.count)} of paper's`, fewer));
     goals.push(verdict(`faster than paper: ${times(pPaper.ms / tOurs.ms)}`, faster));
+    met &&= fewer && faster;
+  }
+  if (pKurbo) {
+    const fewer = emitted <= pKurbo.count;
+    const faster = tOurs.ms <= pKurbo.ms;
+    goals.push(verdict(`≤ kurbo's points: ${sig(emitted / pKurbo.count)} of kurbo's`, fewer));
+    goals.push(verdict(`≤ kurbo's time: ${times(tOurs.ms / pKurbo.ms)} its time`, faster));
     met &&= fewer && faster;
   }
   rows.unshift({

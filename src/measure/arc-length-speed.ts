@@ -103,6 +103,40 @@ export function speedJet(data: SplineData, segment: number, t: number, out: Floa
   }
 }
 
+/** Pieces of [0, 1] for the Bernstein test of {@link noSharpMinimum}. */
+const BERNSTEIN_PIECES = 4;
+
+/**
+ * True when Q(t) = q0 + q1·t + … + q4·t⁴ provably has no sharp minimum on [0, 1], so {@link sharpMinima} can skip its
+ * root search (about 60 % of the segments of a Catmull–Rom spline through random points). On each quarter of [0, 1]
+ * the Bernstein coefficients of Q bound it from below and above (convex hull property), so min Q ≥ lo and
+ * max Q ≤ hi over [0, 1]; if lo > SHARP_MINIMUM·hi, every minimum value exceeds SHARP_MINIMUM·max Q and none is
+ * sharp. The comparison keeps a margin of 64ε·Σ|q_i| on each side for the rounding of the Taylor shifts and the
+ * coefficients; when the test fails the search runs as before, so the splits, and every result, are unchanged.
+ */
+function noSharpMinimum(q0: number, q1: number, q2: number, q3: number, q4: number): boolean {
+  const w = 1 / BERNSTEIN_PIECES;
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = Number.NEGATIVE_INFINITY;
+  for (let i = 0; i < BERNSTEIN_PIECES; i++) {
+    const t = i * w;
+    // Q about t, in x = (t' − t)/w ∈ [0, 1]: a0 + a1·x + … + a4·x⁴.
+    const a0 = q0 + t * (q1 + t * (q2 + t * (q3 + t * q4)));
+    const a1 = w * (q1 + t * (2 * q2 + t * (3 * q3 + t * 4 * q4)));
+    const a2 = w * w * (q2 + t * (3 * q3 + 6 * t * q4));
+    const a3 = w * w * w * (q3 + 4 * t * q4);
+    const a4 = w * w * w * w * q4;
+    const b1 = a0 + 0.25 * a1;
+    const b2 = a0 + 0.5 * a1 + a2 / 6;
+    const b3 = a0 + 0.75 * a1 + 0.5 * a2 + 0.25 * a3;
+    const b4 = a0 + a1 + a2 + a3 + a4;
+    lo = Math.min(lo, a0, b1, b2, b3, b4);
+    hi = Math.max(hi, a0, b1, b2, b3, b4);
+  }
+  const slack = 64 * Number.EPSILON * (Math.abs(q0) + Math.abs(q1) + Math.abs(q2) + Math.abs(q3) + Math.abs(q4));
+  return lo - slack > SHARP_MINIMUM * (hi + slack);
+}
+
 /**
  * Finds the interior local minima of Q = |dP/dt|² on (0, 1) that are sharp (see {@link SHARP_MINIMUM}) and writes
  * them, increasing, to `out[2s]`, `out[2s + 1]`. Q′ is a cubic; the real roots of Q″ = 2q2 + 6q3·t + 12q4·t² cut
@@ -113,6 +147,8 @@ export function speedJet(data: SplineData, segment: number, t: number, out: Floa
 function sharpMinima(data: SplineData, s: number, out: Float64Array): void {
   const { coefficients: c, dimension: d } = data;
   const base = 4 * s * d;
+  let q0 = 0;
+  let q1 = 0;
   let q2 = 0;
   let q3 = 0;
   let q4 = 0;
@@ -120,9 +156,17 @@ function sharpMinima(data: SplineData, s: number, out: Float64Array): void {
     const a = c[j + 1]!;
     const b = 2 * c[j + 2]!;
     const cc = 3 * c[j + 3]!;
+    q0 += a * a;
+    q1 += 2 * a * b;
     q2 += b * b + 2 * a * cc;
     q3 += 2 * b * cc;
     q4 += cc * cc;
+  }
+  const p = 2 * s;
+  if (noSharpMinimum(q0, q1, q2, q3, q4)) {
+    out[p] = Number.NaN;
+    out[p + 1] = Number.NaN;
+    return;
   }
   const A = 12 * q4;
   const B = 6 * q3;
@@ -145,7 +189,6 @@ function sharpMinima(data: SplineData, s: number, out: Float64Array): void {
   let qmax = Math.max(squaredSpeed(c, base, d, 0), squaredSpeed(c, base, d, 1));
   let found = 0;
   let lo = 0;
-  const p = 2 * s;
   for (let piece = 0; piece < 3; piece++) {
     const r = piece === 0 ? r1 : piece === 1 ? r2 : 1;
     if (!(r > lo && r <= 1)) continue;

@@ -234,8 +234,15 @@ fn nearest(input: &Value, t: &Timing) -> Value {
     let t_box = Instant::now();
     let boxes: Vec<Rect> = cs.iter().map(ParamCurveExtrema::bounding_box).collect();
     let box_ms = t_box.elapsed().as_secs_f64() * 1e3;
+    let culls: Vec<String> = match input.get("culls").and_then(Value::as_array) {
+        Some(a) => a.iter().filter_map(|m| m.as_str().map(String::from)).collect(),
+        None => vec!["index".into(), "sorted".into()],
+    };
     let mut results = Vec::new();
-    for cull in ["index", "sorted"] {
+    for cull in culls.iter().map(String::as_str) {
+        if cull != "index" && cull != "sorted" {
+            fail(&format!("nearest: unknown cull \"{cull}\""));
+        }
         let mut distance = vec![0.0; n];
         let mut param = vec![0.0; n];
         let mut segment = vec![0usize; n];
