@@ -112,10 +112,17 @@ export async function run({ quick, timing }) {
     if (h.max > TOLERANCE) {
       notes.push(
         `kurbo misses its tolerance: ${sig(h.max, 4)} px > ${TOLERANCE} px (its vertices lie on its quadratic ` +
-          `approximations, up to ${sig(h.maxMiss ?? 0, 3)} px off the curve; the error is on its edges).`,
+          'approximations of each cubic; the excess is on its edges).',
       );
     }
     pKurbo = { ms: t.kurbo.ms, count: k.count };
+    // The count at equal error: ours flattened to the error kurbo achieved (counted, not timed).
+    n = 0;
+    const atKurbo = spline.flatten(h.max, sink);
+    notes.push(
+      `kurbo's polyline is ${sig(h.max, 4)} px from the curve; ours to that tolerance has ` +
+        `${atKurbo.toLocaleString('en-US')} points (${sig(atKurbo / k.count)} of kurbo's ${k.count.toLocaleString('en-US')}).`,
+    );
     rows.push({
       library: kurboLabel('kurbo::flatten; Rust, own process'),
       throughput: `${ms(t.kurbo.ms)}, ${k.count.toLocaleString('en-US')} points`,
