@@ -26,7 +26,10 @@ static int compare(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-static void sample(const double *knots, const double *c, const double *endp, int segments, int count, double *out) {
+/* The loop, writing x_j to xs[stride·j] and y_j to ys[stride·j]: interleaved (ys = xs + 1, stride 2) or as a
+ * structure of arrays (stride 1). Inlined with a constant stride at each call, so each layout gets its own loop. */
+static inline void sample_into(const double *knots, const double *c, const double *endp, int segments, int count,
+                               double *xs, double *ys, const int stride) {
   const int last = segments;
   const double u0 = knots[0], uN = knots[last];
   const double step = (uN - u0) / (count - 1);
@@ -42,44 +45,19 @@ static void sample(const double *knots, const double *c, const double *endp, int
     }
     const double t = (u - start) / h;
     const double *k = c + s * 8;
-    out[2 * j] = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
-    out[2 * j + 1] = k[4] + t * (k[5] + t * (k[6] + t * k[7]));
+    xs[stride * j] = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
+    ys[stride * j] = k[4] + t * (k[5] + t * (k[6] + t * k[7]));
   }
-  out[2 * (count - 1)] = endp[0];
-  out[2 * (count - 1) + 1] = endp[1];
-}
-
-/* The same loop writing two arrays (structure of arrays): xs[j], ys[j]. */
-static void sample_soa(const double *knots, const double *c, const double *endp, int segments, int count, double *xs,
-                       double *ys) {
-  const int last = segments;
-  const double u0 = knots[0], uN = knots[last];
-  const double step = (uN - u0) / (count - 1);
-  int s = 0;
-  double start = u0, end = knots[1], h = end - start;
-  for (int j = 0; j < count; j++) {
-    const double u = j == count - 1 ? uN : u0 + j * step;
-    while (u >= end && s < last - 1) {
-      s++;
-      start = end;
-      end = knots[s + 1];
-      h = end - start;
-    }
-    const double t = (u - start) / h;
-    const double *k = c + s * 8;
-    xs[j] = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
-    ys[j] = k[4] + t * (k[5] + t * (k[6] + t * k[7]));
-  }
-  xs[count - 1] = endp[0];
-  ys[count - 1] = endp[1];
+  xs[stride * (count - 1)] = endp[0];
+  ys[stride * (count - 1)] = endp[1];
 }
 
 static void run(int soa, const double *knots, const double *c, const double *endp, int segments, int count,
                 double *out) {
   if (soa)
-    sample_soa(knots, c, endp, segments, count, out, out + count);
+    sample_into(knots, c, endp, segments, count, out, out + count, 1);
   else
-    sample(knots, c, endp, segments, count, out);
+    sample_into(knots, c, endp, segments, count, out, out + 1, 2);
 }
 
 int main(int argc, char **argv) {

@@ -32,6 +32,30 @@ function maxDistance(a, b, count) {
   return m;
 }
 
+/** The same power coefficients as the library computes them (src/core/spline-data.ts createSplineData), 2-D. */
+function powerCoefficients(spline) {
+  const knots = spline.knots;
+  const segments = spline.segmentCount;
+  const coefficients = new Float64Array(segments * 8);
+  for (let s = 0; s < segments; s++) {
+    const h = knots[s + 1] - knots[s];
+    const p0 = spline.knotPoint(s);
+    const p1 = spline.knotPoint(s + 1);
+    const m0 = spline.outTangent(s);
+    const m1 = spline.inTangent(s + 1);
+    for (let k = 0; k < 2; k++) {
+      const r0 = h * m0[k];
+      const r1 = h * m1[k];
+      const c = 8 * s + 4 * k;
+      coefficients[c] = p0[k];
+      coefficients[c + 1] = r0;
+      coefficients[c + 2] = 3 * (p1[k] - p0[k]) - 2 * r0 - r1;
+      coefficients[c + 3] = 2 * (p0[k] - p1[k]) + r0 + r1;
+    }
+  }
+  return coefficients;
+}
+
 /** The C comparison: compile bench/c/sample.c with cc -O3 and run it on our coefficients. Undefined if no cc. */
 function runC(g, count, rounds, ours, layout = 'interleaved') {
   let dir;
@@ -46,24 +70,7 @@ function runC(g, count, rounds, ours, layout = 'interleaved') {
     execFileSync('cc', ['-O3', '-o', exe, join(ROOT, 'bench/c/sample.c')], { stdio: 'pipe' });
     const { spline, segments } = g;
     const knots = spline.knots;
-    // The same power coefficients as the library computes them (src/spline-data.ts createSplineData).
-    const coefficients = new Float64Array(segments * 8);
-    for (let s = 0; s < segments; s++) {
-      const h = knots[s + 1] - knots[s];
-      const p0 = spline.knotPoint(s);
-      const p1 = spline.knotPoint(s + 1);
-      const m0 = spline.outTangent(s);
-      const m1 = spline.inTangent(s + 1);
-      for (let k = 0; k < 2; k++) {
-        const r0 = h * m0[k];
-        const r1 = h * m1[k];
-        const c = 8 * s + 4 * k;
-        coefficients[c] = p0[k];
-        coefficients[c + 1] = r0;
-        coefficients[c + 2] = 3 * (p1[k] - p0[k]) - 2 * r0 - r1;
-        coefficients[c + 3] = 2 * (p0[k] - p1[k]) + r0 + r1;
-      }
-    }
+    const coefficients = powerCoefficients(spline);
     const header = new Int32Array([2, segments, count, rounds]);
     const end = spline.knotPoint(segments);
     const input = Buffer.concat([
@@ -105,23 +112,7 @@ function interleave(xs, ys, count) {
 function soaSampler(spline) {
   const knots = spline.knots;
   const segments = spline.segmentCount;
-  const c = new Float64Array(8 * segments);
-  for (let s = 0; s < segments; s++) {
-    const h = knots[s + 1] - knots[s];
-    const p0 = spline.knotPoint(s);
-    const p1 = spline.knotPoint(s + 1);
-    const m0 = spline.outTangent(s);
-    const m1 = spline.inTangent(s + 1);
-    for (let k = 0; k < 2; k++) {
-      const r0 = h * m0[k];
-      const r1 = h * m1[k];
-      const o = 8 * s + 4 * k;
-      c[o] = p0[k];
-      c[o + 1] = r0;
-      c[o + 2] = 3 * (p1[k] - p0[k]) - 2 * r0 - r1;
-      c[o + 3] = 2 * (p0[k] - p1[k]) + r0 + r1;
-    }
-  }
+  const c = powerCoefficients(spline);
   const end = spline.knotPoint(segments);
   return (count, xs, ys) => {
     const last = segments;
