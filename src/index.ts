@@ -106,6 +106,15 @@ export {
   parseDocument,
   splineFromJSON,
 } from './hermite-document.ts';
+export {
+  type FillRule,
+  HermitePath,
+  type HermitePathOptions,
+  type HermitePathSVGOptions,
+  type PathNearestResult,
+  parseSVG,
+  type SVGDocument,
+} from './hermite-path.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
@@ -131,6 +140,12 @@ export {
   type JSONLimits,
 } from './io/json-read.ts';
 export {
+  MAX_SVG_DEPTH,
+  MAX_SVG_DOCUMENT_LENGTH,
+  MAX_SVG_ELEMENTS,
+  type SVGDocumentOptions,
+} from './io/svg-document.ts';
+export {
   MAX_SVG_COORDINATE,
   MAX_SVG_PATH_LENGTH,
   MAX_SVG_SEGMENTS,
@@ -139,6 +154,7 @@ export {
 export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { NearestResult } from './measure/nearest.ts';
+export { FILL_RULES } from './path/path-data.ts';
 export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {

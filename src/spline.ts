@@ -566,8 +566,9 @@ export function dataOf(spline: HermiteSpline): SplineData {
  *   points omit the arc (§F.6.2), negative radii count by absolute value and too-small radii are scaled up (§F.6.6).
  * Each drawn command (each arc piece) is one segment; points carry separate in and out tangents, so corners stay
  * corners (G0 joins). `Z` closes the subpath: a closing line of nonzero length becomes a segment and the spline is
- * `closed: true` (a single segment that returns to its start gets a zero-length closing segment, since a closed spline
- * has ≥ 2 points). A command after `Z` starts a new subpath at the same start point, as SVG says.
+ * `closed: true`; a current point that equals the start (up to the rounding of relative commands, 1e-12 of the
+ * subpath's largest coordinate) adds no closing segment, as SVG says; a single segment that returns to its start is
+ * split at t = ½ (exactly), since a closed spline has ≥ 2 points. A command after `Z` starts a new subpath at the same start point, as SVG says.
  *
  * Degenerate input: empty or all-whitespace `d` gives `[]`; a subpath that draws nothing (only a moveto, or `M x y Z`)
  * gives no spline; zero-length drawn commands (`L` to the current point) stay, as zero-length segments.

@@ -48,6 +48,13 @@ export interface SVGParseOptions {
 
 const COMMANDS = 'MmZzLlHhVvCcSsQqTtAa';
 
+/**
+ * How near the start, relative to the subpath's largest coordinate, the current point must be for `Z` to add no
+ * closing segment: 1e-12, about 4500 ulps, far above the rounding of a few hundred relative commands and far below
+ * any visible line.
+ */
+const CLOSE_SLACK = 1e-12;
+
 /** Argument count per command letter (upper case; Z has none). */
 const ARITY: Record<string, number> = { M: 2, L: 2, H: 1, V: 1, C: 6, S: 4, Q: 4, T: 2, A: 7 };
 
@@ -77,6 +84,20 @@ class Subpath {
     return this.xy.length / 2 - 1;
   }
 
+  /** The largest |coordinate| of the points so far. */
+  scale(): number {
+    let m = 0;
+    for (const v of this.xy) m = Math.max(m, Math.abs(v));
+    return m;
+  }
+
+  /** Moves the last point exactly onto the first (their difference is rounding only). */
+  snapEnd(): void {
+    const j = this.xy.length - 2;
+    this.xy[j] = this.xy[0]!;
+    this.xy[j + 1] = this.xy[1]!;
+  }
+
   /** Adds the segment from the current end (or from (x0, y0) when empty) with tangents R0, R1 to (x, y). */
   add(x0: number, y0: number, r0x: number, r0y: number, r1x: number, r1y: number, x: number, y: number): void {
     if (this.xy.length === 0) {
@@ -99,10 +120,19 @@ class Subpath {
     if (closed) {
       const n = xy.length - 2;
       if (n === 2) {
-        // One segment that returns to its start: a closed spline needs two points, so the second point (equal to
-        // the first) stays and a zero-length closing segment with zero tangents joins it back.
-        tout = [...tout.slice(0, 2), 0, 0];
-        tin = [0, 0, ...tin.slice(2, 4)];
+        // One segment that returns to its start: a closed spline needs two points, so the segment is split at its
+        // middle, exactly (the Hermite form at t = ½: P(½) = (P0 + P1)/2 + (R0 − R1)/8, P′(½) = 3(P1 − P0)/2 −
+        // (R0 + R1)/4), into two segments of unit knot spacing (tangents dP/du = half the dP/dt of the whole).
+        const [x0, y0, x1, y1] = xy as [number, number, number, number];
+        const [r0x, r0y] = tout as [number, number];
+        const [, , r1x, r1y] = tin as [number, number, number, number];
+        const mx = (x0 + x1) / 2 + (r0x - r1x) / 8;
+        const my = (y0 + y1) / 2 + (r0y - r1y) / 8;
+        const vx = (3 * (x1 - x0)) / 4 - (r0x + r1x) / 8;
+        const vy = (3 * (y1 - y0)) / 4 - (r0y + r1y) / 8;
+        xy = [x0, y0, mx, my];
+        tin = [r1x / 2, r1y / 2, vx, vy];
+        tout = [r0x / 2, r0y / 2, vx, vy];
       } else {
         tin = [...tin.slice(n, n + 2), ...tin.slice(2, n)];
         tout = tout.slice(0, n);
@@ -459,10 +489,19 @@ class Parser {
     }
   }
 
-  /** Z: a closing line if the current point is not the start, then a closed spline; the current point returns. */
+  /**
+   * Z: a closing line if the current point is not the start, then a closed spline; the current point returns. A
+   * current point within {@link CLOSE_SLACK} of the start, relative to the subpath's largest coordinate (the rounding
+   * that relative commands accumulate, e.g. `m.1 .2 a… .3 0 a… -.3 0 z`), is the start: it is snapped onto it and no
+   * closing segment is added (SVG's rule: a closing line of zero length draws nothing).
+   */
   #close(): void {
     if (this.#path.segments > 0) {
-      if (this.#x !== this.#sx || this.#y !== this.#sy) this.#line(this.#sx, this.#sy);
+      if (this.#x !== this.#sx || this.#y !== this.#sy) {
+        const slack = CLOSE_SLACK * this.#path.scale();
+        if (Math.abs(this.#x - this.#sx) <= slack && Math.abs(this.#y - this.#sy) <= slack) this.#path.snapEnd();
+        else this.#line(this.#sx, this.#sy);
+      }
       this.#finish(true);
     }
     this.#x = this.#sx;

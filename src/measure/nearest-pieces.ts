@@ -27,10 +27,12 @@ const LEAF_SIZE = 4;
  */
 const BOX_PADDING = 32 * Number.EPSILON;
 
-/** The memoized hierarchy of one spline data. */
+/** The memoized hierarchy of one spline data, or of several (the subpaths of a compound path) in one tree. */
 export interface Hierarchy {
   /** The tree over the pieces' boxes. */
   readonly tree: BoxTree;
+  /** Per piece, in tree order: the index of its curve in the list the hierarchy was built over (0 for one spline). */
+  readonly pieceCurve: Int32Array;
   /** Per piece, in tree order: its segment and local range [t0, t1]. */
   readonly pieceSegment: Int32Array;
   readonly pieceT0: Float64Array;
@@ -40,67 +42,75 @@ export interface Hierarchy {
 }
 
 const hierarchies = new WeakMap<SplineData, Hierarchy>();
+const compoundHierarchies = new WeakMap<readonly SplineData[], Hierarchy>();
 
 /**
  * How many times each segment is halved: into 2^k equal pieces, k the least with L/2^k ≤ target (k ≤ 5), where L is
  * the length of the segment's Bézier control polygon (an upper bound of its arc length, so L/2^k is about the size of
- * a piece) and target = (diagonal of the box of all control points)/√segments. When segments are short compared to
- * their spacing (a smooth curve) nothing is split; when long segments criss-cross (Catmull–Rom through scattered
- * points), they are cut, so that a query point lies inside only a few piece boxes instead of a large fraction of all
- * segment boxes. Only speed depends on this.
+ * a piece) and target = (diagonal of the box of all control points of all curves)/√(all segments). When segments are
+ * short compared to their spacing (a smooth curve) nothing is split; when long segments criss-cross (Catmull–Rom
+ * through scattered points), they are cut, so that a query point lies inside only a few piece boxes instead of a large
+ * fraction of all segment boxes. Only speed depends on this. Returns one array per curve.
  */
-function splitDepths(data: SplineData, segments: number): Uint8Array {
-  const d = data.dimension;
-  const c = data.coefficients;
+function splitDepths(curves: readonly SplineData[]): Uint8Array[] {
+  const d = curves[0]!.dimension;
   const lo = new Float64Array(d).fill(Number.POSITIVE_INFINITY);
   const hi = new Float64Array(d).fill(Number.NEGATIVE_INFINITY);
-  const lengths = new Float64Array(segments);
-  for (let s = 0; s < segments; s++) {
-    let l0 = 0;
-    let l1 = 0;
-    let l2 = 0;
-    for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
-      const c0 = c[j]!;
-      const c1 = c[j + 1]!;
-      const c2 = c[j + 2]!;
-      const c3 = c[j + 3]!;
-      // Control points b0 = c0, b1 = b0 + c1/3, b2 = b1 + (c1 + c2)/3, b3 = c0 + c1 + c2 + c3.
-      const b1 = c0 + c1 / 3;
-      const b2 = b1 + (c1 + c2) / 3;
-      const b3 = c0 + c1 + c2 + c3;
-      lo[k] = Math.min(lo[k]!, c0, b1, b2, b3);
-      hi[k] = Math.max(hi[k]!, c0, b1, b2, b3);
-      const e = c1 + 2 * c2 + 3 * c3;
-      l0 += c1 * c1;
-      l1 += (c1 + c2) * (c1 + c2);
-      l2 += e * e;
+  let total = 0;
+  const lengthsOf = curves.map((data) => {
+    const c = data.coefficients;
+    const segments = segmentCountOf(data);
+    total += segments;
+    const lengths = new Float64Array(segments);
+    for (let s = 0; s < segments; s++) {
+      let l0 = 0;
+      let l1 = 0;
+      let l2 = 0;
+      for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
+        const c0 = c[j]!;
+        const c1 = c[j + 1]!;
+        const c2 = c[j + 2]!;
+        const c3 = c[j + 3]!;
+        // Control points b0 = c0, b1 = b0 + c1/3, b2 = b1 + (c1 + c2)/3, b3 = c0 + c1 + c2 + c3.
+        const b1 = c0 + c1 / 3;
+        const b2 = b1 + (c1 + c2) / 3;
+        const b3 = c0 + c1 + c2 + c3;
+        lo[k] = Math.min(lo[k]!, c0, b1, b2, b3);
+        hi[k] = Math.max(hi[k]!, c0, b1, b2, b3);
+        const e = c1 + 2 * c2 + 3 * c3;
+        l0 += c1 * c1;
+        l1 += (c1 + c2) * (c1 + c2);
+        l2 += e * e;
+      }
+      lengths[s] = (Math.sqrt(l0) + Math.sqrt(l1) + Math.sqrt(l2)) / 3;
     }
-    lengths[s] = (Math.sqrt(l0) + Math.sqrt(l1) + Math.sqrt(l2)) / 3;
-  }
+    return lengths;
+  });
   let sum = 0;
   for (let k = 0; k < d; k++) sum += (hi[k]! - lo[k]!) * (hi[k]! - lo[k]!);
-  const target = Math.sqrt(sum) / Math.sqrt(segments);
-  const depths = new Uint8Array(segments);
-  for (let s = 0; s < segments; s++) {
-    let k = 0;
-    while (k < MAX_SPLIT_DEPTH && lengths[s]! > target * 2 ** k) k++;
-    depths[s] = k;
-  }
-  return depths;
+  const target = Math.sqrt(sum) / Math.sqrt(total);
+  return lengthsOf.map((lengths) => {
+    const depths = new Uint8Array(lengths.length);
+    for (let s = 0; s < lengths.length; s++) {
+      let k = 0;
+      while (k < MAX_SPLIT_DEPTH && lengths[s]! > target * 2 ** k) k++;
+      depths[s] = k;
+    }
+    return depths;
+  });
 }
 
 /**
  * Builds the piece list (in curve order, each piece's box the padded hull of its control points, see `BOX_PADDING`)
  * and the tree over it; all allocation happens here, once per spline data. O(pieces) apart from the tree's sort.
  */
-function buildHierarchy(data: SplineData): Hierarchy {
-  const d = data.dimension;
+function buildHierarchy(curves: readonly SplineData[]): Hierarchy {
+  const d = curves[0]!.dimension;
   const w = 2 * d;
-  const { coefficients: c, points } = data;
-  const segments = segmentCountOf(data);
-  const depths = splitDepths(data, segments);
+  const depthsOf = splitDepths(curves);
   let pieces = 0;
-  for (let s = 0; s < segments; s++) pieces += 1 << depths[s]!;
+  for (const depths of depthsOf) for (let s = 0; s < depths.length; s++) pieces += 1 << depths[s]!;
+  const curve = new Int32Array(pieces);
   const seg = new Int32Array(pieces);
   const t0s = new Float64Array(pieces);
   const t1s = new Float64Array(pieces);
@@ -109,43 +119,50 @@ function buildHierarchy(data: SplineData): Hierarchy {
   const p0 = new Float64Array(d);
   const v0 = new Float64Array(d);
   let i = 0;
-  for (let s = 0; s < segments; s++) {
-    const n = 1 << depths[s]!;
-    const h = 1 / n;
-    const third = h / 3;
-    const next = nextIndex(s, data.count);
-    for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
-      p0[k] = c[j]!;
-      v0[k] = c[j + 1]!;
-    }
-    for (let m = 1; m <= n; m++, i++) {
-      const t = m * h;
-      seg[i] = s;
-      t0s[i] = (m - 1) * h;
-      t1s[i] = t;
-      const o = i * w;
+  for (let ci = 0; ci < curves.length; ci++) {
+    const data = curves[ci]!;
+    const { coefficients: c, points } = data;
+    const depths = depthsOf[ci]!;
+    const segments = depths.length;
+    for (let s = 0; s < segments; s++) {
+      const n = 1 << depths[s]!;
+      const h = 1 / n;
+      const third = h / 3;
+      const next = nextIndex(s, data.count);
       for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
-        const c0 = c[j]!;
-        const c1 = c[j + 1]!;
-        const c2 = c[j + 2]!;
-        const c3 = c[j + 3]!;
-        const x = c0 + t * (c1 + t * (c2 + t * c3));
-        const v = c1 + t * (2 * c2 + t * 3 * c3);
-        const a = p0[k]!;
-        const b = a + third * v0[k]!;
-        const e = x - third * v;
-        let mn = Math.min(a, b, e, x);
-        let mx = Math.max(a, b, e, x);
-        if (m === n) {
-          const end = points[next * d + k]!;
-          mn = Math.min(mn, end);
-          mx = Math.max(mx, end);
+        p0[k] = c[j]!;
+        v0[k] = c[j + 1]!;
+      }
+      for (let m = 1; m <= n; m++, i++) {
+        const t = m * h;
+        curve[i] = ci;
+        seg[i] = s;
+        t0s[i] = (m - 1) * h;
+        t1s[i] = t;
+        const o = i * w;
+        for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
+          const c0 = c[j]!;
+          const c1 = c[j + 1]!;
+          const c2 = c[j + 2]!;
+          const c3 = c[j + 3]!;
+          const x = c0 + t * (c1 + t * (c2 + t * c3));
+          const v = c1 + t * (2 * c2 + t * 3 * c3);
+          const a = p0[k]!;
+          const b = a + third * v0[k]!;
+          const e = x - third * v;
+          let mn = Math.min(a, b, e, x);
+          let mx = Math.max(a, b, e, x);
+          if (m === n) {
+            const end = points[next * d + k]!;
+            mn = Math.min(mn, end);
+            mx = Math.max(mx, end);
+          }
+          const pad = BOX_PADDING * (Math.abs(c0) + Math.abs(c1) + Math.abs(c2) + Math.abs(c3));
+          boxes[o + k] = mn - pad;
+          boxes[o + d + k] = mx + pad;
+          p0[k] = x;
+          v0[k] = v;
         }
-        const pad = BOX_PADDING * (Math.abs(c0) + Math.abs(c1) + Math.abs(c2) + Math.abs(c3));
-        boxes[o + k] = mn - pad;
-        boxes[o + d + k] = mx + pad;
-        p0[k] = x;
-        v0[k] = v;
       }
     }
   }
@@ -153,18 +170,20 @@ function buildHierarchy(data: SplineData): Hierarchy {
   const tree = buildBoxTree(boxes, pieces, d, LEAF_SIZE);
   const order = tree.order;
 
+  const pieceCurve = new Int32Array(pieces);
   const pieceSegment = new Int32Array(pieces);
   const pieceT0 = new Float64Array(pieces);
   const pieceT1 = new Float64Array(pieces);
   const pieceBox = new Float64Array(w * pieces);
   for (let q = 0; q < pieces; q++) {
     const p = order[q]!;
+    pieceCurve[q] = curve[p]!;
     pieceSegment[q] = seg[p]!;
     pieceT0[q] = t0s[p]!;
     pieceT1[q] = t1s[p]!;
     for (let k = 0; k < w; k++) pieceBox[w * q + k] = boxes[w * p + k]!;
   }
-  return { tree, pieceSegment, pieceT0, pieceT1, pieceBox };
+  return { tree, pieceCurve, pieceSegment, pieceT0, pieceT1, pieceBox };
 }
 
 /**
@@ -179,8 +198,25 @@ function buildHierarchy(data: SplineData): Hierarchy {
 export function hierarchyOf(data: SplineData): Hierarchy {
   let h = hierarchies.get(data);
   if (h === undefined) {
-    h = buildHierarchy(data);
+    h = buildHierarchy([data]);
     hierarchies.set(data, h);
+  }
+  return h;
+}
+
+/**
+ * One hierarchy over the segments of several curves of the same dimension (the subpaths of a compound path), as
+ * {@link hierarchyOf} builds it for one, with each piece's curve in `pieceCurve`; memoized per list (the list must not
+ * change afterwards: compound paths hold frozen lists). An empty list has no hierarchy (the caller refuses it).
+ * @example
+ * const h = compoundHierarchyOf(Object.freeze([dataA, dataB]));
+ * h.pieceCurve; // 0 or 1 per piece
+ */
+export function compoundHierarchyOf(curves: readonly SplineData[]): Hierarchy {
+  let h = compoundHierarchies.get(curves);
+  if (h === undefined) {
+    h = buildHierarchy(curves);
+    compoundHierarchies.set(curves, h);
   }
   return h;
 }

@@ -21,7 +21,7 @@ import { arrayLike, checkOutVector, describe, finiteNumber } from '../base/valid
 import { evaluateSegment, type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import { boxDistanceSq } from '../math/bbox.ts';
 import { polynomialRoots } from '../math/poly-roots.ts';
-import { hierarchyOf } from './nearest-pieces.ts';
+import { compoundHierarchyOf, type Hierarchy, hierarchyOf } from './nearest-pieces.ts';
 
 /** The nearest point of a spline to a query, with where it lies. */
 export interface NearestResult {
@@ -55,6 +55,9 @@ let bestSq = Number.POSITIVE_INFINITY;
 let bestU = Number.POSITIVE_INFINITY;
 let bestSegment = 0;
 let bestT = 0;
+let bestCurve = 0;
+// The curve whose pieces are being solved (its index in the list the hierarchy was built over).
+let curveIndex = 0;
 
 /** Offers P(t) of segment s as a candidate; t = 1 is mapped to the start of the next segment (docs/design.md §4). */
 function offer(data: SplineData, s: number, t: number, q: Float64Array, segments: number): void {
@@ -80,12 +83,13 @@ function offer(data: SplineData, s: number, t: number, q: Float64Array, segments
     local = 0;
   }
   const u = local === 0 ? knots[seg]! : knots[seg]! + local * (knots[seg + 1]! - knots[seg]!);
-  // Exact ties go to the smaller u, so the answer does not depend on the traversal order.
-  if (sum < bestSq || u < bestU) {
+  // Exact ties go to the smaller curve index, then the smaller u, so the answer does not depend on the traversal order.
+  if (sum < bestSq || curveIndex < bestCurve || (curveIndex === bestCurve && u < bestU)) {
     bestSq = sum;
     bestU = u;
     bestSegment = seg;
     bestT = local;
+    bestCurve = curveIndex;
   }
 }
 
@@ -168,12 +172,15 @@ function readQuery(q: unknown, d: number): Float64Array {
   return query;
 }
 
-/** Runs the branch-and-bound search; leaves the answer in best*. */
+/** Runs the branch-and-bound search over one spline; leaves the answer in best*. */
 function search(data: SplineData, q: Float64Array): void {
-  const h = hierarchyOf(data);
-  const d = data.dimension;
-  const segments = segmentCountOf(data);
-  const { pieceBox, pieceSegment, pieceT0, pieceT1 } = h;
+  searchCurves([data], hierarchyOf(data), q);
+}
+
+/** Runs the branch-and-bound search over the curves of hierarchy `h`; leaves the answer in best* and bestCurve. */
+function searchCurves(curves: readonly SplineData[], h: Hierarchy, q: Float64Array): void {
+  const d = curves[0]!.dimension;
+  const { pieceBox, pieceCurve, pieceSegment, pieceT0, pieceT1 } = h;
   const { nodeBox, nodeLeft, nodeRight, nodeStart, nodeEnd, depth } = h.tree;
   if (stackNode.length < depth + 2) {
     stackNode = new Int32Array(depth + 2);
@@ -183,6 +190,7 @@ function search(data: SplineData, q: Float64Array): void {
   bestU = Number.POSITIVE_INFINITY;
   bestSegment = 0;
   bestT = 0;
+  bestCurve = curves.length;
   let top = 0;
   stackNode[0] = 0;
   stackBound[0] = boxDistanceSq(nodeBox, 0, q, d);
@@ -196,7 +204,9 @@ function search(data: SplineData, q: Float64Array): void {
     if (left < 0) {
       for (let p = nodeStart[node]!; p < nodeEnd[node]!; p++) {
         if (boxDistanceSq(pieceBox, 2 * d * p, q, d) > bestSq) continue;
-        solvePiece(data, pieceSegment[p]!, pieceT0[p]!, pieceT1[p]!, q, segments);
+        curveIndex = pieceCurve[p]!;
+        const data = curves[curveIndex]!;
+        solvePiece(data, pieceSegment[p]!, pieceT0[p]!, pieceT1[p]!, q, segmentCountOf(data));
       }
       continue;
     }
@@ -265,6 +275,33 @@ export function nearest(data: SplineData, q: ArrayLike<number>, out?: NearestRes
   result.segment = bestSegment;
   result.t = bestT;
   return result;
+}
+
+/** The nearest point among several curves: {@link NearestResult} and the index of the curve that holds it. */
+export interface CompoundNearestResult extends NearestResult {
+  /** Index of the curve (the subpath) holding the nearest point, in the list searched. */
+  curve: number;
+}
+
+/**
+ * The point nearest to q over several curves of the same dimension at once (the subpaths of a compound path): the
+ * minimum of |P_c(u) − q| over every curve c and u in its domain, with the method, accuracy and conventions of
+ * {@link nearest}, but one bounding-box tree over all curves' pieces (`compoundHierarchyOf`, memoized per list), so a
+ * query costs O(log pieces) box tests plus a few quintic solves whatever the number of curves. Exact ties go to the
+ * smaller curve index, then the smaller u.
+ * @param curves a non-empty, frozen (never modified) list of spline data, all of one dimension.
+ * @throws RangeError when `curves` is empty; TypeError / RangeError naming `q` as {@link nearest}.
+ * @example
+ * nearestAmong(path.subpaths, [0.5, 2]); // { curve: 1, u, point, distance, segment, t }
+ */
+export function nearestAmong(curves: readonly SplineData[], q: ArrayLike<number>): CompoundNearestResult {
+  if (curves.length === 0) throw new RangeError('nearest needs at least one subpath, got an empty path');
+  const d = curves[0]!.dimension;
+  searchCurves(curves, compoundHierarchyOf(curves), readQuery(q, d));
+  const point = new Float64Array(d);
+  const curve = bestCurve;
+  const distance = pointAndDistance(curves[curve]!, point);
+  return { curve, u: bestU, point, distance, segment: bestSegment, t: bestT };
 }
 
 /** Writes the best point into `point` and returns |point − q| (so `distance` and `nearest` agree to the bit). */

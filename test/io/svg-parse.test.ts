@@ -175,16 +175,33 @@ describe('every command, absolute and relative, against hand-computed controls',
     expectSegments('M0 0 L1 0 z', [line(0, 0, 1, 0), line(1, 0, 0, 0)], true);
   });
 
-  test('Z after a single segment back to the start: a zero-length closing segment keeps two points', () => {
+  test('Z after a single segment back to the start: the segment is split at t = ½, no zero-length segment', () => {
+    // De Casteljau at ½ of B = (0,0) (1,1) (2,-1) (0,0): B(½) = (9/8, 0); halves (0,0)(½,½)(1,¼)(9/8,0) and back.
     const s = expectSegments(
       'M0 0 C 1 1 2 -1 0 0 Z',
       [
-        [0, 0, 1, 1, 2, -1, 0, 0],
-        [0, 0, 0, 0, 0, 0, 0, 0],
+        [0, 0, 0.5, 0.5, 1, 0.25, 1.125, 0],
+        [1.125, 0, 1.25, -0.25, 1, -0.5, 0, 0],
       ],
       true,
     );
     expect(s.closed).toBe(true);
+  });
+
+  test('Z after an arc that ends at the start up to rounding adds no segment (SVG: a zero-length close draws nothing)', () => {
+    // 0.1 + 0.3 − 0.3 = 0.10000000000000003 ≠ 0.1: the relative arcs return to the start only up to rounding.
+    const [s] = fromSVGPath('m0.1 0.2 a 0.15 0.15 0 0 1 0.3 0 a 0.15 0.15 0 0 1 -0.3 0 z');
+    expect(s!.closed).toBe(true);
+    expect(s!.segmentCount).toBe(4); // two quarter pieces per half circle, no closing segment
+    expect(s!.pointCount).toBe(4); // no duplicate knot
+    expect(Array.from(s!.point(s!.domain[1]))).toEqual([0.1, 0.2]);
+    for (let i = 0; i < s!.segmentCount; i++) {
+      const b = s!.segmentBezier(i);
+      expect(Math.hypot(b[6]! - b[0]!, b[7]! - b[1]!), `segment ${i}`).toBeGreaterThan(0.1);
+    }
+    // A real short closing line (1e-7 at scale 10, far above rounding) stays a segment.
+    const [t] = fromSVGPath('M10 10 A 5 5 0 1 1 10 10.0000001 z');
+    expect(t!.segmentCount).toBe(5);
   });
 
   test('after Z the next subpath starts at the closed one’s start; m is relative to it', () => {
