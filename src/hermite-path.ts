@@ -5,6 +5,7 @@
  */
 import { describe, knownKeys, readVector } from './base/validate.ts';
 import type { PathSink } from './core/path-sink.ts';
+import type { JoinOptions } from './core/spline-join.ts';
 import { parseSVGDocument, type SVGDocumentData, type SVGDocumentOptions } from './io/svg-document.ts';
 import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
 import { SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
@@ -19,6 +20,15 @@ import {
   pathLength,
   transformPath,
 } from './path/path-data.ts';
+import {
+  checkSubpathIndex,
+  insertSubpaths,
+  joinSubpaths,
+  replaceSubpath,
+  reversePath,
+  splitSubpath,
+  subpathToLine,
+} from './path/path-edit.ts';
 import { containsPoint, windingNumber } from './path/winding.ts';
 import { dataOf, HermiteSpline } from './spline.ts';
 
@@ -154,6 +164,71 @@ export class HermitePath {
   }
 
   /**
+   * Subpath i (extracting one subpath; the same as `subpaths[i]`, with the index checked).
+   * @throws RangeError naming `i` for a non-index.
+   */
+  subpath(i: number): HermiteSpline {
+    return this.#subpaths[checkSubpathIndex(this.#data, i, 'i')]!;
+  }
+
+  /**
+   * A path with subpath i replaced by `spline` (a 2-D `HermiteSpline`); the other subpaths and the fill rule kept.
+   * @throws RangeError naming `i`; TypeError when `spline` is not a HermiteSpline; RangeError if it is not 2-D.
+   * @example
+   * ```ts
+   * path.withSubpath(0, path.subpath(0).reverse());
+   * ```
+   */
+  withSubpath(i: number, spline: HermiteSpline): HermitePath {
+    return HermitePath.fromData(replaceSubpath(this.#data, i, [splineData(spline, 'spline')]));
+  }
+
+  /** A path without subpath i. @throws RangeError naming `i`. */
+  withoutSubpath(i: number): HermitePath {
+    return HermitePath.fromData(replaceSubpath(this.#data, i, []));
+  }
+
+  /**
+   * A path with `spline` inserted before subpath i (i = `subpaths.length` appends).
+   * @throws RangeError naming `i`; TypeError / RangeError for a spline that is not a 2-D HermiteSpline.
+   */
+  insertSubpath(i: number, spline: HermiteSpline): HermitePath {
+    return HermitePath.fromData(insertSubpaths(this.#data, i, [splineData(spline, 'spline')]));
+  }
+
+  /**
+   * Subpath i split at its knot `knot`, exactly: an open subpath becomes two in its place, a closed one becomes open
+   * at that knot (`HermiteSpline.splitAtKnot`).
+   * @throws RangeError for a bad subpath index or knot (an end knot of an open subpath).
+   */
+  split(i: number, knot: number): HermitePath {
+    return HermitePath.fromData(splitSubpath(this.#data, i, knot));
+  }
+
+  /**
+   * The end of open subpath i joined to the start of open subpath j, with the continuity and connection options of
+   * `HermiteSpline.join`; the result takes i's place and j is removed. `join(i, i)` closes subpath i.
+   * @throws RangeError for bad indices, a closed subpath or an unknown option.
+   * @example
+   * ```ts
+   * HermitePath.fromSVGPath('M0 0L1 0M1 0L1 1').join(0, 1).subpaths.length; // 1
+   * ```
+   */
+  join(i: number, j: number, options?: JoinOptions): HermitePath {
+    return HermitePath.fromData(joinSubpaths(this.#data, i, j, options));
+  }
+
+  /** Segment `segment` of subpath i made straight (`HermiteSpline.toLine`). @throws RangeError for bad indices. */
+  toLine(i: number, segment: number): HermitePath {
+    return HermitePath.fromData(subpathToLine(this.#data, i, segment));
+  }
+
+  /** Every subpath traced backwards, in the same order (`HermiteSpline.reverse`); `contains` is unchanged. */
+  reverse(): HermitePath {
+    return HermitePath.fromData(reversePath(this.#data));
+  }
+
+  /**
    * SVG path data of the whole path: each subpath as `HermiteSpline.toSVGPath` writes it (`M`, one exact `C` per
    * segment, `Z` when closed), joined by spaces. `options.digits` as there. An empty path gives `''`.
    * @example
@@ -245,6 +320,11 @@ export class HermitePath {
  */
 export function pathDataOf(path: HermitePath): PathData {
   return readPath(path);
+}
+
+function splineData(value: unknown, name: string) {
+  if (!(value instanceof HermiteSpline)) throw new TypeError(`${name} must be a HermiteSpline, got ${describe(value)}`);
+  return dataOf(value);
 }
 
 function readFillRule(options: unknown): FillRule {

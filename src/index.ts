@@ -97,6 +97,7 @@ export {
 } from './core/segment.ts';
 export type { Location } from './core/spline-data.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
+export { JOIN_CONNECTIONS, type JoinConnection, type JoinOptions } from './core/spline-join.ts';
 export {
   createDocument,
   documentToJSON,

@@ -32,6 +32,7 @@ import {
 } from './core/spline-data.ts';
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
 import { attachSplineData } from './core/spline-handle.ts';
+import { type JoinOptions, joinData, splitAtKnotData, toLineData } from './core/spline-join.ts';
 import { checkFinite, type HermiteSplineOptions, splineDataFromOptions } from './core/spline-options.ts';
 import { HermiteSegment } from './hermite-segment.ts';
 import { type SplineJSON, splineOptionsFromJSON, splineToJSON } from './io/json.ts';
@@ -351,6 +352,50 @@ export class HermiteSpline {
   }
 
   /**
+   * Splits at knot i, exactly (the pieces are copies of the segments, `splitAtKnotData` in core/spline-join.ts): an
+   * open spline at an interior knot gives its two pieces; a closed spline gives one open spline from point i once
+   * around back to point i.
+   * @throws RangeError naming `i` for a non-index or an end knot of an open spline.
+   * @example
+   * ```ts
+   * const [left, right] = HermiteSpline.interpolate([[0, 0], [1, 1], [2, 0]]).splitAtKnot(1);
+   * ```
+   */
+  splitAtKnot(i: number): HermiteSpline[] {
+    return splitAtKnotData(this.#data, i).map((d) => HermiteSpline.#wrap(d));
+  }
+
+  /**
+   * This open spline's end joined to the start of open spline `next` (same dimension), or, with `next === this`,
+   * to its own start (closing it): equal points merge into one knot, different ones are bridged by a straight
+   * segment (`connection: 'line'`, default) or merged at their midpoint (`'merge'`); the join is then raised to
+   * `options.continuity` (default `'G0'`). See `joinData` in core/spline-join.ts.
+   * @throws RangeError for a closed spline, mixed dimensions or an unknown option; TypeError when `next` is not a
+   *   HermiteSpline.
+   * @example
+   * ```ts
+   * a.join(b, { continuity: 'G1' }); // one spline, smooth where a ended
+   * a.join(a); // closed
+   * ```
+   */
+  join(next: HermiteSpline, options?: JoinOptions): HermiteSpline {
+    return HermiteSpline.#wrap(joinData(this.#data, readSpline(next, 'next'), options));
+  }
+
+  /**
+   * Segment i made straight: tangents along the chord at both ends, R0 = R1 = P1 − P0 in its local form (the
+   * Hermite form of the line at uniform speed). The end points and every other segment stay.
+   * @throws RangeError naming `segment` for a non-index.
+   * @example
+   * ```ts
+   * spline.toLine(0).segmentBezier(0); // P0, P0 + (P1 − P0)/3, P1 − (P1 − P0)/3, P1
+   * ```
+   */
+  toLine(segment: number): HermiteSpline {
+    return HermiteSpline.#wrap(toLineData(this.#data, segment));
+  }
+
+  /**
    * The arc length s of the whole curve, within `accuracy` (absolute, length units; default `DEFAULT_ACCURACY`,
    * honoured down to ~1e-12 relative). Per segment: adaptive Gauss–Legendre (orders 4–24) with an a-priori error bound
    * from the analyticity of |P′| (Trefethen, ATAP Thm 19.3), after splitting at sharp speed minima so cusps converge.
@@ -551,6 +596,12 @@ export class HermiteSpline {
  */
 export function dataOf(spline: HermiteSpline): SplineData {
   return readData(spline);
+}
+
+/** The data of `value`, checked to be a HermiteSpline. @throws TypeError naming `name`. */
+function readSpline(value: unknown, name: string): SplineData {
+  if (!(value instanceof HermiteSpline)) throw new TypeError(`${name} must be a HermiteSpline, got ${describe(value)}`);
+  return readData(value);
 }
 
 /**
