@@ -6,6 +6,7 @@
 import { describe, knownKeys, readVector } from './base/validate.ts';
 import type { PathSink } from './core/path-sink.ts';
 import type { JoinOptions } from './core/spline-join.ts';
+import { type PathJSON, pathDataFromJSON, pathToJSON } from './io/json-path.ts';
 import { parseSVGDocument, type SVGDocumentData, type SVGDocumentOptions } from './io/svg-document.ts';
 import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
 import { SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
@@ -301,6 +302,30 @@ export class HermitePath {
   winding(q: ArrayLike<number>): number {
     const v = readVector(q, 'q', 2);
     return windingNumber(this.#data, v[0]!, v[1]!);
+  }
+
+  /**
+   * The versioned, lossless JSON form: `{ format: 'hermite-path', version: 1, fillRule, subpaths }`, each subpath
+   * in the spline's own JSON form (`HermiteSpline.toJSON`); every double round-trips exactly (but −0). See
+   * docs/formats.md.
+   * @example
+   * ```ts
+   * HermitePath.fromJSON(JSON.stringify(path)).toSVGPath() === path.toSVGPath(); // true
+   * ```
+   */
+  toJSON(): PathJSON {
+    return pathToJSON(this.#data);
+  }
+
+  /**
+   * Reads the JSON form of {@link toJSON} (an object or JSON text), strictly: unknown keys, formats and versions are
+   * refused, every subpath must be a valid 2-D spline, and errors name the JSON path of the first problem, e.g.
+   * `subpaths[1].points[0][1] must be a finite number, got "x"`.
+   * @throws HermiteJSONTypeError / HermiteJSONRangeError (with `path`), HermiteJSONSyntaxError for text that is not
+   *   JSON.
+   */
+  static fromJSON(json: unknown): HermitePath {
+    return HermitePath.fromData(pathDataFromJSON(json));
   }
 
   /**

@@ -132,6 +132,7 @@ export {
   type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
+export { PATH_FORMAT, type PathJSON } from './io/json-path.ts';
 export {
   type HermiteJSONError,
   HermiteJSONRangeError,

@@ -145,8 +145,12 @@ function formatHint(format: string): string {
   return format === SPLINE_FORMAT ? ' (that is a single spline: read it with splineFromJSON)' : '';
 }
 
-/** Builds the spline with the constructor's checks; their errors (none are expected after the reader) get the path. */
-function build(reader: JSONReader, value: unknown, path: string): SplineData {
+/**
+ * Reads one spline's JSON form at `path` and builds its data with the constructor's checks; their errors (none are
+ * expected after the reader) get the path. For the readers of documents and paths.
+ * @internal
+ */
+export function readSplineData(reader: JSONReader, value: unknown, path: string): SplineData {
   const options: SplineJSONOptions = readSplineJSON(reader, value, path);
   try {
     return splineDataFromOptions(options);
@@ -195,7 +199,7 @@ function readEntries<S extends SplineHandle>(
     let spline: S;
     let data: SplineData;
     if (wrap !== undefined) {
-      data = build(reader, s, sPath);
+      data = readSplineData(reader, s, sPath);
       spline = wrap(data);
     } else {
       const given = splineDataOf(s);
@@ -239,7 +243,7 @@ function readDocument<S extends SplineHandle>(reader: JSONReader, value: unknown
 /** `splineFromJSON` below the facade: the validated data of one spline's JSON form (an object or JSON text). */
 export function splineDataFromJSON(json: unknown): SplineData {
   const value = typeof json === 'string' ? parseJSONText(json, 'spline') : json;
-  return build(new JSONReader('spline'), value, '');
+  return readSplineData(new JSONReader('spline'), value, '');
 }
 
 /** `parseDocument` below the facade: reads a document, each spline built by `wrap` from its validated data. */
