@@ -65,6 +65,18 @@ const DATA: unique symbol = Symbol('PathData');
 
 let readPath: (path: HermitePath) => PathData;
 
+/** The facade splines already made for subpath data, so that edits keep the untouched subpaths' identity. */
+const wrappers = new WeakMap<object, HermiteSpline>();
+
+function wrapSubpath(data: PathData['subpaths'][number]): HermiteSpline {
+  let s = wrappers.get(data);
+  if (s === undefined) {
+    s = HermiteSpline.fromData(data);
+    wrappers.set(data, s);
+  }
+  return s;
+}
+
 /**
  * A compound path: ordered subpaths (open or closed 2-D `HermiteSpline`s) and a fill rule, as SVG's `<path>` is.
  * Immutable: every method that changes something returns a new path. Open subpaths are filled as if closed by a
@@ -99,7 +111,7 @@ export class HermitePath {
     const wrapped = (subpaths as { [DATA]?: PathData } | null)?.[DATA];
     if (wrapped !== undefined) {
       this.#data = wrapped;
-      this.#subpaths = Object.freeze(wrapped.subpaths.map((d) => HermiteSpline.fromData(d)));
+      this.#subpaths = Object.freeze(wrapped.subpaths.map(wrapSubpath));
       return;
     }
     if (!Array.isArray(subpaths)) {
@@ -113,6 +125,7 @@ export class HermitePath {
     });
     this.#data = createPathData(list.map(dataOf), readFillRule(options));
     this.#subpaths = Object.freeze(list);
+    for (const s of list) if (!wrappers.has(dataOf(s))) wrappers.set(dataOf(s), s);
   }
 
   /**

@@ -8,7 +8,7 @@
 import { describe, oneOf } from '../base/validate.ts';
 import { CONTINUITIES, type Continuity, enforceJoin } from './continuity.ts';
 import { createSplineData, type SplineData, segmentCountOf } from './spline-data.ts';
-import { extractPiece, insertKnotData } from './spline-edit.ts';
+import { insertKnotData } from './spline-edit.ts';
 
 /** How {@link joinData} bridges an end point and a start point that differ. */
 export type JoinConnection = 'line' | 'merge';
@@ -38,6 +38,19 @@ function checkKnotIndex(data: SplineData, i: unknown, name: string): number {
   return i;
 }
 
+/** Points [from, to) of an open spline with their knots and tangents, copied (the pieces of a split). */
+function copyRange(data: SplineData, from: number, to: number): SplineData {
+  const d = data.dimension;
+  return createSplineData(
+    d,
+    false,
+    data.knots.slice(from, to),
+    data.points.slice(from * d, to * d),
+    data.inTangents.slice(from * d, to * d),
+    data.outTangents.slice(from * d, to * d),
+  );
+}
+
 /**
  * Splits at knot i, exactly (the pieces are copies of the original segments): an open spline at an interior knot
  * (0 < i < n − 1) gives the two open pieces [u_0, u_i] and [u_i, u_N]; a closed spline gives one open spline that
@@ -58,7 +71,7 @@ export function splitAtKnotData(data: SplineData, i: number): SplineData[] {
         `i must be an interior knot in [1, ${data.count - 2}] to split an open spline, got ${index} (an end)`,
       );
     }
-    return [extractPiece(data, knots[0]!, knots[index]!), extractPiece(data, knots[index]!, knots[knots.length - 1]!)];
+    return [copyRange(data, 0, index + 1), copyRange(data, index, data.count)];
   }
   const { dimension: d, count: n, points, inTangents, outTangents } = data;
   const period = knots[n]! - knots[0]!;
