@@ -5,6 +5,7 @@
  * @module
  */
 import type { SplineData } from './core/spline-data.ts';
+import { HermitePath } from './hermite-path.ts';
 import {
   createDocumentOf,
   type DocumentEntryInit,
@@ -15,6 +16,7 @@ import {
   readDocumentJSON,
   splineDataFromJSON,
 } from './io/json-document.ts';
+import type { PathData } from './path/path-data.ts';
 import { HermiteSpline } from './spline.ts';
 
 /** One named spline of a document, as given to {@link createDocument}. */
@@ -28,9 +30,10 @@ export type HermiteDocumentEntry = HermiteDocumentEntryInit;
  * {@link documentToJSON} writes. It has the shape of {@link HermiteDocumentJSON} with a `HermiteSpline` in place of
  * each spline's JSON form.
  */
-export type HermiteDocument = DocumentOf<HermiteSpline>;
+export type HermiteDocument = DocumentOf<HermiteSpline, HermitePath>;
 
 const wrap = (data: SplineData): HermiteSpline => HermiteSpline.fromData(data);
+const wrapPath = (data: PathData): HermitePath => HermitePath.fromData(data);
 
 /**
  * Reads one spline's JSON form ({@link SplineJSON}) — a parsed object or JSON text of at most
@@ -53,7 +56,9 @@ export function splineFromJSON(json: unknown): HermiteSpline {
  * Reads a document — a parsed object, or JSON text of at most `JSON_LIMITS.maxLength` characters — strictly: every
  * key known, `format` `'hermite'` and `version` 1, names unique, each spline valid (as `splineFromJSON`), each
  * `interpolation` well-formed and applicable to its spline, each `meta` flat, each `extensions` object of plain JSON
- * values under `namespace.name` names, and the limits of `JSON_LIMITS`.
+ * values under `namespace.name` names, and the limits of `JSON_LIMITS`. An optional `paths` list holds named
+ * compound paths (`{ name, path, meta?, extensions? }`, each `path` in the `'hermite-path'` form, read as
+ * `HermitePath.fromJSON` reads it); documents without it read as before.
  * @returns a frozen {@link HermiteDocument}.
  * @throws HermiteJSONTypeError (a wrong kind of value, a missing key) or HermiteJSONRangeError (a bad value, an
  *   unknown or forbidden key, an unknown format or version, a limit) whose `path` is the JSON path of the first
@@ -67,7 +72,7 @@ export function splineFromJSON(json: unknown): HermiteSpline {
  * ```
  */
 export function parseDocument(input: unknown): HermiteDocument {
-  return readDocumentJSON(input, wrap);
+  return readDocumentJSON(input, wrap, wrapPath);
 }
 
 /**
@@ -76,7 +81,8 @@ export function parseDocument(input: unknown): HermiteDocument {
  * Entries may carry `meta` and `extensions` too; extension values are copied and frozen.
  * @param entries at most `JSON_LIMITS.maxSplines`, with unique names.
  * @param options `meta`: the document's own notes (flat JSON primitives); `extensions`: its structured state, JSON
- *   values by name (`namespace.name`, e.g. `{ 'myapp.guides': [{ x: 120 }] }`).
+ *   values by name (`namespace.name`, e.g. `{ 'myapp.guides': [{ x: 120 }] }`); `paths`: named `HermitePath`s
+ *   (`{ name, path, meta?, extensions? }`, unique names), written as the document's `paths` list.
  * @throws HermiteJSONTypeError / HermiteJSONRangeError as {@link parseDocument}, e.g. for a duplicate name, a
  *   `spline` that is not a `HermiteSpline`, or a spline beyond the limits.
  * @example
@@ -88,7 +94,7 @@ export function parseDocument(input: unknown): HermiteDocument {
  */
 export function createDocument(
   entries: readonly HermiteDocumentEntryInit[],
-  options: DocumentOptions = {},
+  options: DocumentOptions<HermitePath> = {},
 ): HermiteDocument {
   return createDocumentOf(entries, options);
 }

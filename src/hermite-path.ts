@@ -30,6 +30,7 @@ import {
   splitSubpath,
   subpathToLine,
 } from './path/path-edit.ts';
+import { attachPathData } from './path/path-handle.ts';
 import { containsPoint, windingNumber } from './path/winding.ts';
 import { dataOf, HermiteSpline } from './spline.ts';
 
@@ -112,6 +113,7 @@ export class HermitePath {
     if (wrapped !== undefined) {
       this.#data = wrapped;
       this.#subpaths = Object.freeze(wrapped.subpaths.map(wrapSubpath));
+      attachPathData(this, wrapped);
       return;
     }
     if (!Array.isArray(subpaths)) {
@@ -126,6 +128,7 @@ export class HermitePath {
     this.#data = createPathData(list.map(dataOf), readFillRule(options));
     this.#subpaths = Object.freeze(list);
     for (const s of list) if (!wrappers.has(dataOf(s))) wrappers.set(dataOf(s), s);
+    attachPathData(this, this.#data);
   }
 
   /**

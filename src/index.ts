@@ -124,8 +124,10 @@ export {
   type DocumentEntryInit,
   type DocumentOf,
   type DocumentOptions,
+  type DocumentPathEntryInit,
   type HermiteDocumentEntryJSON,
   type HermiteDocumentJSON,
+  type HermiteDocumentPathEntryJSON,
   type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
@@ -157,6 +159,7 @@ export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } 
 export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { NearestResult } from './measure/nearest.ts';
 export { FILL_RULES } from './path/path-data.ts';
+export type { PathHandle } from './path/path-handle.ts';
 export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {

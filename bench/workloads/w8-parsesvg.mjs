@@ -13,7 +13,7 @@ import { timeCases } from '../lib/timing.mjs';
 const { HermitePath, parseSVG } = hermite;
 
 /** The deterministic icon set: documents, and every path's d in document order. */
-function iconSet(count, seed) {
+export function iconSet(count, seed) {
   const r = rng(seed);
   const f = (x) => String(Math.round(x * 100) / 100);
   const pick = (list) => list[Math.floor(r() * list.length)];

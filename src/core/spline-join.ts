@@ -10,13 +10,13 @@ import { CONTINUITIES, type Continuity, enforceJoin } from './continuity.ts';
 import { createSplineData, type SplineData, segmentCountOf } from './spline-data.ts';
 import { insertKnotData } from './spline-edit.ts';
 
-/** How {@link joinData} bridges an end point and a start point that differ. */
+/** How `HermiteSpline.join` (`joinData`) bridges an end point and a start point that differ. */
 export type JoinConnection = 'line' | 'merge';
 
-/** The connections of {@link joinData}. */
+/** The connections of `HermiteSpline.join` (`joinData`). */
 export const JOIN_CONNECTIONS: readonly JoinConnection[] = ['line', 'merge'];
 
-/** Options of {@link joinData}. */
+/** Options of `HermiteSpline.join` (`joinData`). */
 export interface JoinOptions {
   /**
    * The continuity the join knot(s) are raised to, as `enforceJoin` (`HermiteSpline.withContinuity`) does it:

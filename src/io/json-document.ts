@@ -24,6 +24,8 @@
  * depth is fixed by this schema (extension values: at most `JSON_LIMITS.maxExtensionDepth` levels), so no input
  * nesting makes it recurse further. Limits: `JSON_LIMITS`. `extensions` were added to version 1 without a new
  * version: a document without them is what it was, and one with them is refused by readers older than the slot.
+ * `paths` came the same way: an optional list of named compound paths, `{ name, path, meta?, extensions? }` with
+ * `path` in the `'hermite-path'` form (json-path.ts); a document without it reads exactly as before.
  *
  * This reader returns data: each spline is built by a `wrap` function that the facade gives (`HermiteSpline`'s),
  * and a spline given to the writers is read back with {@link splineDataOf}. The public functions live beside the
@@ -34,22 +36,40 @@
 import { describe } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import { type SplineHandle, splineDataOf } from '../core/spline-handle.ts';
-import { splineDataFromOptions } from '../core/spline-options.ts';
-import {
-  checkWritable,
-  JSON_VERSION,
-  readSplineJSON,
-  SPLINE_FORMAT,
-  type SplineJSON,
-  type SplineJSONOptions,
-  splineToJSON,
-} from './json.ts';
+import type { PathData } from '../path/path-data.ts';
+import { type PathHandle, pathDataOfHandle } from '../path/path-handle.ts';
+import { checkWritable, JSON_VERSION, readSplineData, SPLINE_FORMAT, type SplineJSON, splineToJSON } from './json.ts';
 import { type JSONMeta, readInterpolation, readMeta, type SplineInterpolation } from './json-entry.ts';
+import { PATH_FORMAT, type PathJSON, pathToJSON, readPathJSON } from './json-path.ts';
 import { indexPath, JSON_LIMITS, type JSONObject, JSONReader, keyPath, parseJSONText } from './json-read.ts';
 import { type JSONExtensions, readExtensions } from './json-value.ts';
 
 export type { JSONMeta, JSONPrimitive, SplineInterpolation } from './json-entry.ts';
 export type { JSONExtensions, JSONValue } from './json-value.ts';
+
+/** One named compound path of a document (the `paths` list), as given to `createDocument`; `P` the facade's class. */
+export interface DocumentPathEntryInit<P extends PathHandle> {
+  /** 1 to `JSON_LIMITS.maxNameLength` characters, unique among the document's paths. */
+  readonly name: string;
+  /** The path. */
+  readonly path: P;
+  /** The application's notes. */
+  readonly meta?: JSONMeta;
+  /** The application's structured state for this path, by extension name. */
+  readonly extensions?: JSONExtensions;
+}
+
+/** One entry of a document's `paths` as JSON. */
+export interface HermiteDocumentPathEntryJSON {
+  /** 1 to `JSON_LIMITS.maxNameLength` characters, unique among the document's paths. */
+  readonly name: string;
+  /** The path's JSON form, `'hermite-path'` version 1. */
+  readonly path: PathJSON;
+  /** The application's notes. */
+  readonly meta?: JSONMeta;
+  /** The application's structured state for this path, by extension name. */
+  readonly extensions?: JSONExtensions;
+}
 
 /** The `format` of a document. */
 export const DOCUMENT_FORMAT = 'hermite';
@@ -72,7 +92,7 @@ export interface DocumentEntryInit<S extends SplineHandle> {
  * A validated, frozen document: what `parseDocument` and `createDocument` return and `documentToJSON` writes. It has
  * the shape of {@link HermiteDocumentJSON} with a spline (`S`, the facade's class) in place of each spline's JSON form.
  */
-export interface DocumentOf<S extends SplineHandle> {
+export interface DocumentOf<S extends SplineHandle, P extends PathHandle = PathHandle> {
   /** Always `'hermite'`. */
   readonly format: typeof DOCUMENT_FORMAT;
   /** Always 1. */
@@ -83,6 +103,8 @@ export interface DocumentOf<S extends SplineHandle> {
   readonly extensions?: JSONExtensions;
   /** The splines, in order; names are unique. */
   readonly splines: readonly DocumentEntryInit<S>[];
+  /** The compound paths, in order; names are unique among them. Absent in documents without paths. */
+  readonly paths?: readonly DocumentPathEntryInit<P>[];
 }
 
 /** One entry of a {@link HermiteDocumentJSON}. */
@@ -99,12 +121,14 @@ export interface HermiteDocumentEntryJSON {
   readonly extensions?: JSONExtensions;
 }
 
-/** The options of `createDocument`: the document's own `meta` and `extensions`. */
-export interface DocumentOptions {
+/** The options of `createDocument`: the document's own `meta` and `extensions`, and its compound `paths`. */
+export interface DocumentOptions<P extends PathHandle = PathHandle> {
   /** The document's notes (flat JSON primitives). */
   readonly meta?: JSONMeta;
   /** The application's structured state, by extension name (`namespace.name`). */
   readonly extensions?: JSONExtensions;
+  /** Named compound paths, at most `JSON_LIMITS.maxSplines`, with unique names. */
+  readonly paths?: readonly DocumentPathEntryInit<P>[];
 }
 
 /** A document as JSON, `'hermite'` version 1 (see the module comment for an example). */
@@ -119,9 +143,12 @@ export interface HermiteDocumentJSON {
   readonly extensions?: JSONExtensions;
   /** The splines, at most `JSON_LIMITS.maxSplines`. */
   readonly splines: readonly HermiteDocumentEntryJSON[];
+  /** Named compound paths, at most `JSON_LIMITS.maxSplines` (optional: documents before paths have none). */
+  readonly paths?: readonly HermiteDocumentPathEntryJSON[];
 }
 
-const DOCUMENT_KEYS = ['format', 'version', 'meta', 'extensions', 'splines'];
+const DOCUMENT_KEYS = ['format', 'version', 'meta', 'extensions', 'splines', 'paths'];
+const PATH_ENTRY_KEYS = ['name', 'path', 'meta', 'extensions'];
 const ENTRY_KEYS = ['name', 'spline', 'interpolation', 'meta', 'extensions'];
 
 /** The document's or an entry's optional `meta` and `extensions` at `path`, read (frozen), the absent ones omitted. */
@@ -139,27 +166,8 @@ function readNotes(
       : { extensions: readExtensions(reader, extensions, keyPath(path, 'extensions')) }),
   };
 }
-const SPLINE_PATH = /^(?:points|tangents|inTangents|outTangents|knots)(?:\[\d+\])*/;
-
 function formatHint(format: string): string {
   return format === SPLINE_FORMAT ? ' (that is a single spline: read it with splineFromJSON)' : '';
-}
-
-/**
- * Reads one spline's JSON form at `path` and builds its data with the constructor's checks; their errors (none are
- * expected after the reader) get the path. For the readers of documents and paths.
- * @internal
- */
-export function readSplineData(reader: JSONReader, value: unknown, path: string): SplineData {
-  const options: SplineJSONOptions = readSplineJSON(reader, value, path);
-  try {
-    return splineDataFromOptions(options);
-  } catch (error) {
-    if (!(error instanceof TypeError || error instanceof RangeError)) throw error;
-    const inner = SPLINE_PATH.exec(error.message)?.[0];
-    const at = inner === undefined ? path : path === '' ? inner : `${path}.${inner}`;
-    throw reader.rangeError(at, `is not a valid spline: ${error.message}`, { cause: error });
-  }
 }
 
 /** The facade's side of a document: how to wrap read data (`wrap`), or `undefined` to accept given splines. */
@@ -224,20 +232,80 @@ function readEntries<S extends SplineHandle>(
   return Object.freeze(entries);
 }
 
-function makeDocument<S extends SplineHandle>(
+/** Reads the named paths at `path`: JSON forms (`wrap` given), or facade paths (`wrap` undefined). */
+function readPathEntries<P extends PathHandle>(
+  reader: JSONReader,
+  value: unknown,
+  path: string,
+  wrap: ((data: PathData) => P) | undefined,
+): readonly DocumentPathEntryInit<P>[] {
+  const list = reader.array(value, path, JSON_LIMITS.maxSplines, 'paths', 'JSON_LIMITS.maxSplines');
+  const names = new Map<string, number>();
+  const entries: DocumentPathEntryInit<P>[] = [];
+  for (let i = 0; i < list.length; i++) {
+    const at = indexPath(path, i);
+    const obj = reader.object(list[i], at);
+    reader.keys(obj, at, PATH_ENTRY_KEYS);
+    const nPath = keyPath(at, 'name');
+    const name = reader.string(
+      reader.required(obj, at, 'name', 'a string'),
+      nPath,
+      1,
+      JSON_LIMITS.maxNameLength,
+      'JSON_LIMITS.maxNameLength',
+    );
+    const previous = names.get(name);
+    if (previous !== undefined) {
+      throw reader.rangeError(nPath, `= ${describe(name)} is already the name of ${indexPath(path, previous)}`);
+    }
+    names.set(name, i);
+    const pPath = keyPath(at, 'path');
+    const p = reader.required(obj, at, 'path', wrap !== undefined ? `a '${PATH_FORMAT}' object` : 'a HermitePath');
+    let item: P;
+    if (wrap !== undefined) {
+      item = wrap(readPathJSON(reader, p, pPath));
+    } else {
+      const data = pathDataOfHandle(p);
+      if (data === undefined) throw reader.typeError(pPath, 'a HermitePath', p);
+      data.subpaths.forEach((s, j) => {
+        checkWritable(s, indexPath(keyPath(pPath, 'subpaths'), j), reader.root);
+        reader.spend(s.count * 6 + s.knots.length, pPath);
+      });
+      item = p as P;
+    }
+    entries.push(Object.freeze({ name, path: item, ...readNotes(reader, obj, at) }));
+  }
+  return Object.freeze(entries);
+}
+
+function makeDocument<S extends SplineHandle, P extends PathHandle>(
   notes: { readonly meta?: JSONMeta; readonly extensions?: JSONExtensions },
   splines: readonly DocumentEntryInit<S>[],
-): DocumentOf<S> {
-  return Object.freeze({ format: DOCUMENT_FORMAT, version: JSON_VERSION, ...notes, splines });
+  paths: readonly DocumentPathEntryInit<P>[] | undefined,
+): DocumentOf<S, P> {
+  return Object.freeze({
+    format: DOCUMENT_FORMAT,
+    version: JSON_VERSION,
+    ...notes,
+    splines,
+    ...(paths === undefined ? {} : { paths }),
+  });
 }
 
 /** Reads a whole document (JSON form when `wrap` is given, else a document of facade splines) at the root. */
-function readDocument<S extends SplineHandle>(reader: JSONReader, value: unknown, wrap: Wrap<S>): DocumentOf<S> {
+function readDocument<S extends SplineHandle, P extends PathHandle>(
+  reader: JSONReader,
+  value: unknown,
+  wrap: Wrap<S>,
+  wrapPath: ((data: PathData) => P) | undefined,
+): DocumentOf<S, P> {
   const obj = reader.object(value, '');
   reader.header(obj, '', DOCUMENT_FORMAT, JSON_VERSION, formatHint);
   reader.keys(obj, '', DOCUMENT_KEYS);
   const splines = readEntries(reader, reader.required(obj, '', 'splines', 'an array of entries'), 'splines', wrap);
-  return makeDocument(readNotes(reader, obj, ''), splines);
+  const pathList = reader.get(obj, 'paths');
+  const paths = pathList === undefined ? undefined : readPathEntries(reader, pathList, 'paths', wrapPath);
+  return makeDocument(readNotes(reader, obj, ''), splines, paths);
 }
 
 /** `splineFromJSON` below the facade: the validated data of one spline's JSON form (an object or JSON text). */
@@ -246,27 +314,38 @@ export function splineDataFromJSON(json: unknown): SplineData {
   return readSplineData(new JSONReader('spline'), value, '');
 }
 
-/** `parseDocument` below the facade: reads a document, each spline built by `wrap` from its validated data. */
-export function readDocumentJSON<S extends SplineHandle>(input: unknown, wrap: (data: SplineData) => S): DocumentOf<S> {
+/**
+ * `parseDocument` below the facade: reads a document, each spline built by `wrap` and each path by `wrapPath` from
+ * its validated data.
+ */
+export function readDocumentJSON<S extends SplineHandle, P extends PathHandle>(
+  input: unknown,
+  wrap: (data: SplineData) => S,
+  wrapPath: (data: PathData) => P,
+): DocumentOf<S, P> {
   const value = typeof input === 'string' ? parseJSONText(input, 'document') : input;
-  return readDocument(new JSONReader('document'), value, wrap);
+  return readDocument(new JSONReader('document'), value, wrap, wrapPath);
 }
 
 /** `createDocument` below the facade: validates entries of facade splines into a frozen document. */
-export function createDocumentOf<S extends SplineHandle>(
+export function createDocumentOf<S extends SplineHandle, P extends PathHandle>(
   entries: readonly DocumentEntryInit<S>[],
-  options: DocumentOptions = {},
-): DocumentOf<S> {
+  options: DocumentOptions<P> = {},
+): DocumentOf<S, P> {
   const reader = new JSONReader('entries');
   const opts = reader.object(options, 'options');
-  reader.keys(opts, 'options', ['meta', 'extensions']);
+  reader.keys(opts, 'options', ['meta', 'extensions', 'paths']);
   const splines = readEntries<S>(reader, entries, 'entries', undefined);
-  return makeDocument(readNotes(reader, opts, 'options'), splines);
+  const pathList = reader.get(opts, 'paths');
+  const paths = pathList === undefined ? undefined : readPathEntries<P>(reader, pathList, 'options.paths', undefined);
+  return makeDocument(readNotes(reader, opts, 'options'), splines, paths);
 }
 
 /** `documentToJSON` below the facade: validates a document of facade splines and writes its JSON form. */
-export function documentJSONOf<S extends SplineHandle>(doc: DocumentOf<S>): HermiteDocumentJSON {
-  const valid = readDocument<S>(new JSONReader('document'), doc, undefined);
+export function documentJSONOf<S extends SplineHandle, P extends PathHandle>(
+  doc: DocumentOf<S, P>,
+): HermiteDocumentJSON {
+  const valid = readDocument<S, P>(new JSONReader('document'), doc, undefined, undefined);
   return {
     format: DOCUMENT_FORMAT,
     version: JSON_VERSION,
@@ -279,5 +358,15 @@ export function documentJSONOf<S extends SplineHandle>(doc: DocumentOf<S>): Herm
       ...(e.meta === undefined ? {} : { meta: e.meta }),
       ...(e.extensions === undefined ? {} : { extensions: e.extensions }),
     })),
+    ...(valid.paths === undefined
+      ? {}
+      : {
+          paths: valid.paths.map((e) => ({
+            name: e.name,
+            path: pathToJSON(pathDataOfHandle(e.path)!),
+            ...(e.meta === undefined ? {} : { meta: e.meta }),
+            ...(e.extensions === undefined ? {} : { extensions: e.extensions }),
+          })),
+        }),
   };
 }

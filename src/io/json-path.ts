@@ -16,8 +16,7 @@
 import { describe } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import { createPathData, FILL_RULES, type FillRule, type PathData } from '../path/path-data.ts';
-import { JSON_VERSION, type SplineJSON, splineToJSON } from './json.ts';
-import { readSplineData } from './json-document.ts';
+import { JSON_VERSION, readSplineData, type SplineJSON, splineToJSON } from './json.ts';
 import { indexPath, JSON_LIMITS, JSONReader, keyPath, parseJSONText } from './json-read.ts';
 
 /** The `format` of a path's JSON form. */

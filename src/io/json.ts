@@ -8,6 +8,7 @@
  */
 import { nextIndex } from '../base/cyclic.ts';
 import type { SplineData } from '../core/spline-data.ts';
+import { splineDataFromOptions } from '../core/spline-options.ts';
 import {
   HermiteJSONRangeError,
   indexPath,
@@ -321,4 +322,23 @@ export function readSplineJSON(reader: JSONReader, value: unknown, path: string)
 export function splineOptionsFromJSON(json: unknown): SplineJSONOptions {
   const value = typeof json === 'string' ? parseJSONText(json, 'spline') : json;
   return readSplineJSON(new JSONReader('spline'), value, '');
+}
+
+const SPLINE_PATH = /^(?:points|tangents|inTangents|outTangents|knots)(?:\[\d+\])*/;
+
+/**
+ * Reads one spline's JSON form at `path` and builds its data with the constructor's checks; their errors (none are
+ * expected after the reader) get the path. For the readers of documents and paths.
+ * @internal
+ */
+export function readSplineData(reader: JSONReader, value: unknown, path: string): SplineData {
+  const options: SplineJSONOptions = readSplineJSON(reader, value, path);
+  try {
+    return splineDataFromOptions(options);
+  } catch (error) {
+    if (!(error instanceof TypeError || error instanceof RangeError)) throw error;
+    const inner = SPLINE_PATH.exec(error.message)?.[0];
+    const at = inner === undefined ? path : path === '' ? inner : `${path}.${inner}`;
+    throw reader.rangeError(at, `is not a valid spline: ${error.message}`, { cause: error });
+  }
 }

@@ -635,7 +635,7 @@ describe('document validation errors name the JSON path', () => {
       { ...documentWith([]), layers: [] },
       HermiteJSONRangeError,
       'layers',
-      /^layers is not a known key; expected one of format, version, meta, extensions, splines$/,
+      /^layers is not a known key; expected one of format, version, meta, extensions, splines, paths$/,
     ],
     ['no splines', { format: 'hermite', version: 1 }, HermiteJSONTypeError, 'splines', /^splines is required/],
     [
@@ -1059,7 +1059,7 @@ describe('createDocument and documentToJSON validate their input', () => {
       () => createDocument([], { title: 'x' } as never),
       HermiteJSONRangeError,
       'options.title',
-      /is not a known key; expected one of meta, extensions$/,
+      /is not a known key; expected one of meta, extensions, paths$/,
     ],
     [
       'bad options.meta',
