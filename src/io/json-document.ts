@@ -170,6 +170,31 @@ function formatHint(format: string): string {
   return format === SPLINE_FORMAT ? ' (that is a single spline: read it with splineFromJSON)' : '';
 }
 
+/** Reads entry i's `name` at `at`: a string of 1 to `maxNameLength` characters, not yet in `names` (then added). */
+function readName(
+  reader: JSONReader,
+  obj: JSONObject,
+  at: string,
+  names: Map<string, number>,
+  listPath: string,
+  i: number,
+): string {
+  const nPath = keyPath(at, 'name');
+  const name = reader.string(
+    reader.required(obj, at, 'name', 'a string'),
+    nPath,
+    1,
+    JSON_LIMITS.maxNameLength,
+    'JSON_LIMITS.maxNameLength',
+  );
+  const previous = names.get(name);
+  if (previous !== undefined) {
+    throw reader.rangeError(nPath, `= ${describe(name)} is already the name of ${indexPath(listPath, previous)}`);
+  }
+  names.set(name, i);
+  return name;
+}
+
 /** The facade's side of a document: how to wrap read data (`wrap`), or `undefined` to accept given splines. */
 type Wrap<S> = ((data: SplineData) => S) | undefined;
 
@@ -188,20 +213,7 @@ function readEntries<S extends SplineHandle>(
     const at = indexPath(path, i);
     const obj = reader.object(list[i], at);
     reader.keys(obj, at, ENTRY_KEYS);
-    const nPath = keyPath(at, 'name');
-    const { maxNameLength } = JSON_LIMITS;
-    const name = reader.string(
-      reader.required(obj, at, 'name', 'a string'),
-      nPath,
-      1,
-      maxNameLength,
-      'JSON_LIMITS.maxNameLength',
-    );
-    const previous = names.get(name);
-    if (previous !== undefined) {
-      throw reader.rangeError(nPath, `= ${describe(name)} is already the name of ${indexPath(path, previous)}`);
-    }
-    names.set(name, i);
+    const name = readName(reader, obj, at, names, path, i);
     const sPath = keyPath(at, 'spline');
     const s = reader.required(obj, at, 'spline', json ? `a '${SPLINE_FORMAT}' object` : 'a HermiteSpline');
     let spline: S;
@@ -246,19 +258,7 @@ function readPathEntries<P extends PathHandle>(
     const at = indexPath(path, i);
     const obj = reader.object(list[i], at);
     reader.keys(obj, at, PATH_ENTRY_KEYS);
-    const nPath = keyPath(at, 'name');
-    const name = reader.string(
-      reader.required(obj, at, 'name', 'a string'),
-      nPath,
-      1,
-      JSON_LIMITS.maxNameLength,
-      'JSON_LIMITS.maxNameLength',
-    );
-    const previous = names.get(name);
-    if (previous !== undefined) {
-      throw reader.rangeError(nPath, `= ${describe(name)} is already the name of ${indexPath(path, previous)}`);
-    }
-    names.set(name, i);
+    const name = readName(reader, obj, at, names, path, i);
     const pPath = keyPath(at, 'path');
     const p = reader.required(obj, at, 'path', wrap !== undefined ? `a '${PATH_FORMAT}' object` : 'a HermitePath');
     let item: P;

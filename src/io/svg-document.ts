@@ -27,14 +27,13 @@
  * bound r·e(δ) of `arcCubicError`, and the exact affine map stretches no distance by more than σ.
  * @module
  */
-import { DEFAULT_TOLERANCE } from '../base/constants.ts';
-import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
+import { describe } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import { segmentCountOf } from '../core/spline-data.ts';
 import { svgMatrixData } from '../path/affine.ts';
 import { createPathData, type FillRule, type PathData } from '../path/path-data.ts';
 import { type MarkupAttribute, scanMarkup } from './svg-markup.ts';
-import { MAX_SVG_SEGMENTS, parseSVGPathData } from './svg-parse.ts';
+import { MAX_SVG_SEGMENTS, parseSVGPathData, readSVGTolerance } from './svg-parse.ts';
 import { ellipsePath, polyPath, rectPath } from './svg-shapes.ts';
 import { IDENTITY, maxStretch, multiply, parseTransform, type SVGMatrix } from './svg-transform.ts';
 
@@ -90,19 +89,6 @@ interface Frame {
   readonly skip: boolean;
   readonly defaultNS: string | null;
   readonly prefixes: Readonly<Record<string, string>>;
-}
-
-function readTolerance(options: unknown): number {
-  if (options === undefined) return DEFAULT_TOLERANCE;
-  if (options === null || typeof options !== 'object') {
-    throw new TypeError(`options must be an object, got ${describe(options)}`);
-  }
-  knownKeys(options, 'options', ['tolerance']);
-  const { tolerance } = options as SVGDocumentOptions;
-  if (tolerance === undefined) return DEFAULT_TOLERANCE;
-  const t = finiteNumber(tolerance, 'options.tolerance');
-  if (!(t > 0)) throw new RangeError(`options.tolerance must be > 0, got ${describe(t)}`);
-  return t;
 }
 
 /** A strict number (SVG's `<number>`), the whole string but surrounding spaces. */
@@ -392,7 +378,7 @@ export function parseSVGDocument(text: string, options?: SVGDocumentOptions): SV
       `parseSVG: the document has ${text.length} characters, more than MAX_SVG_DOCUMENT_LENGTH = ${MAX_SVG_DOCUMENT_LENGTH}`,
     );
   }
-  const reader = new DocumentReader(readTolerance(options));
+  const reader = new DocumentReader(readSVGTolerance(options));
   scanMarkup(text, reader, MAX_SVG_DEPTH);
   return Object.freeze({
     paths: Object.freeze(reader.paths),

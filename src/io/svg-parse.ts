@@ -164,11 +164,16 @@ export function parseSVGPathData(d: string, options?: SVGParseOptions): SplineDa
       `fromSVGPath: d has ${d.length} characters, more than MAX_SVG_PATH_LENGTH = ${MAX_SVG_PATH_LENGTH}`,
     );
   }
-  const tolerance = readTolerance(options);
+  const tolerance = readSVGTolerance(options);
   return new Parser(d, tolerance).run();
 }
 
-function readTolerance(options: unknown): number {
+/**
+ * Reads `options.tolerance` of an SVG reader (`fromSVGPath`, `parseSVG`): `DEFAULT_TOLERANCE` when absent, else a
+ * finite number > 0; `options` may have no other key.
+ * @throws TypeError / RangeError naming `options`, the unknown key or `options.tolerance` and the value.
+ */
+export function readSVGTolerance(options: unknown): number {
   if (options === undefined) return DEFAULT_TOLERANCE;
   if (options === null || typeof options !== 'object') {
     throw new TypeError(`options must be an object, got ${describe(options)}`);
