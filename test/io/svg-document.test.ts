@@ -3,6 +3,7 @@ import { HermitePath, parseSVG } from '../../src/hermite-path.ts';
 import { MAX_SVG_DEPTH, MAX_SVG_DOCUMENT_LENGTH, parseSVGDocument } from '../../src/io/svg-document.ts';
 import { parseTransform } from '../../src/io/svg-transform.ts';
 import { thrown } from '../support/assert.ts';
+import { rng, SEED, withSeed } from '../support/rng.ts';
 
 const NS = 'xmlns="http://www.w3.org/2000/svg"';
 const svg = (body: string, attrs = '') => `<svg ${NS} ${attrs}>${body}</svg>`;
@@ -246,5 +247,46 @@ describe('parseSVG: what is ignored and what is refused', () => {
     // A big, flat document parses (linear time; no assertion on time).
     const many = svg('<rect width="1" height="1"/>'.repeat(20000));
     expect(parseSVG(many).paths).toHaveLength(20000);
+  });
+});
+
+describe('parseSVG: seeded mutations of a valid document', () => {
+  test('each mutation parses or throws a SyntaxError / RangeError naming an offset, never anything else', () => {
+    const seed = SEED;
+    withSeed(seed, () => {
+      const r = rng(seed);
+      const base = svg(
+        '<g transform="translate(1 2) rotate(30 4 4)" fill-rule="evenodd"><path d="M0 0h10v10H0zM2 2l3 0a2 2 0 0 1 -3 0z"/>' +
+          '<rect x="1" y="1" width="5" height="3" rx="1"/><circle cx="3" cy="3" r="2"/></g><!-- c --><polygon points="0,0 1,1 2,0"/>',
+        'viewBox="0 0 24 24" width="24"',
+      );
+      const alphabet = '<>/="\' &;#x!-?[]()0123456789.,eE+-MmLlAaZzgpathrectsvg \n';
+      let parsed = 0;
+      for (let trial = 0; trial < 1500; trial++) {
+        let text = base;
+        const edits = r.int(1, 4);
+        for (let k = 0; k < edits; k++) {
+          const at = r.int(0, text.length);
+          const op = r.int(0, 2);
+          const ch = alphabet[r.int(0, alphabet.length - 1)]!;
+          text =
+            op === 0
+              ? text.slice(0, at) + ch + text.slice(at)
+              : op === 1
+                ? text.slice(0, at) + text.slice(at + 1)
+                : text.slice(0, at) + ch + text.slice(at + 1);
+        }
+        try {
+          const doc = parseSVG(text);
+          parsed++;
+          for (const p of doc.paths) expect(Number.isFinite(p.length())).toBe(true);
+        } catch (e) {
+          const ok = e instanceof SyntaxError || e instanceof RangeError;
+          expect(ok, `trial ${trial}: ${String(e)}\n${text}`).toBe(true);
+          expect((e as Error).message, `trial ${trial}`).toMatch(/offset \d+|nest deeper/);
+        }
+      }
+      expect(parsed).toBeGreaterThan(100); // many mutations stay valid (in text, numbers, comments)
+    });
   });
 });
