@@ -7,10 +7,11 @@
  * filled as if a straight line joined its end back to its start (that implicit line is not drawn and not measured).
  * @module
  */
+import { DEFAULT_ACCURACY } from '../base/constants.ts';
 import { describe, oneOf } from '../base/validate.ts';
 import { checkSink, drawTo, type PathSink } from '../core/path-sink.ts';
 import type { SplineData } from '../core/spline-data.ts';
-import { splineLength } from '../measure/arc-length.ts';
+import { checkAccuracy, splineLength } from '../measure/arc-length.ts';
 import { type Bounds, bounds as splineBounds } from '../measure/bounds.ts';
 import { svgMatrixData } from './affine.ts';
 
@@ -84,8 +85,9 @@ export function pathBounds(path: PathData): Bounds {
  */
 export function pathLength(path: PathData, accuracy?: number): number {
   const n = path.subpaths.length;
+  const share = (accuracy === undefined ? DEFAULT_ACCURACY : checkAccuracy(accuracy)) / Math.max(1, n);
   let sum = 0;
-  for (const s of path.subpaths) sum += accuracy === undefined ? splineLength(s) : splineLength(s, accuracy / n);
+  for (const s of path.subpaths) sum += splineLength(s, share);
   return sum;
 }
 
