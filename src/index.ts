@@ -97,6 +97,7 @@ export {
 } from './core/segment.ts';
 export type { Location } from './core/spline-data.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
+export { JOIN_CONNECTIONS, type JoinConnection, type JoinOptions } from './core/spline-join.ts';
 export {
   createDocument,
   documentToJSON,
@@ -106,6 +107,15 @@ export {
   parseDocument,
   splineFromJSON,
 } from './hermite-document.ts';
+export {
+  type FillRule,
+  HermitePath,
+  type HermitePathOptions,
+  type HermitePathSVGOptions,
+  type PathNearestResult,
+  parseSVG,
+  type SVGDocument,
+} from './hermite-path.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
@@ -114,14 +124,17 @@ export {
   type DocumentEntryInit,
   type DocumentOf,
   type DocumentOptions,
+  type DocumentPathEntryInit,
   type HermiteDocumentEntryJSON,
   type HermiteDocumentJSON,
+  type HermiteDocumentPathEntryJSON,
   type JSONExtensions,
   type JSONMeta,
   type JSONPrimitive,
   type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
+export { PATH_FORMAT, type PathJSON } from './io/json-path.ts';
 export {
   type HermiteJSONError,
   HermiteJSONRangeError,
@@ -131,6 +144,12 @@ export {
   type JSONLimits,
 } from './io/json-read.ts';
 export {
+  MAX_SVG_DEPTH,
+  MAX_SVG_DOCUMENT_LENGTH,
+  MAX_SVG_ELEMENTS,
+  type SVGDocumentOptions,
+} from './io/svg-document.ts';
+export {
   MAX_SVG_COORDINATE,
   MAX_SVG_PATH_LENGTH,
   MAX_SVG_SEGMENTS,
@@ -139,6 +158,8 @@ export {
 export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { NearestResult } from './measure/nearest.ts';
+export { FILL_RULES } from './path/path-data.ts';
+export type { PathHandle } from './path/path-handle.ts';
 export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
