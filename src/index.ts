@@ -152,6 +152,21 @@ export {
   type SVGParseOptions,
 } from './io/svg-parse.ts';
 export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
+export {
+  fromLottie,
+  LOTTIE_LIMITS,
+  LOTTIE_SPATIAL_TOLERANCE,
+  type LottieDocumentInput,
+  type LottieImport,
+  type LottieLayerInfo,
+  type LottieShape,
+  type LottieSkipped,
+  type LottieTrackInfo,
+  type LottieTrackReport,
+  lottieLayerTransform,
+  type ToLottieOptions,
+  toLottie,
+} from './lottie.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { NearestResult } from './measure/nearest.ts';
 export { FILL_RULES } from './path/path-data.ts';

@@ -1,6 +1,6 @@
 /**
  * Lottie (Bodymovin) keyframes ⇄ keyframe-track options: the exact mapping between a Lottie temporal easing and a
- * weighted Bézier segment (docs/formulas.md F21).
+ * weighted Bézier segment (docs/lottie.md).
  *
  * A Lottie key k holds the value s_k and, unless it is a hold key (`h: 1`), the easing of the segment to key k + 1:
  * an out handle `o = {x, y}` and an in handle `i = {x, y}`, fractions of the interval h in time (x) and of the value

@@ -65,7 +65,7 @@ function multiply(m: readonly number[], n: readonly number[]): number[] {
  * The matrix of a Lottie transform: translate(p)·rotate(r degrees, clockwise on screen)·scale(s/100)·translate(−a),
  * as lottie-web composes it (2-D).
  */
-export function lottieTransformMatrix(a: readonly number[], p: readonly number[], s: readonly number[], r: number) {
+export function lottieTransformMatrix(a: ArrayLike<number>, p: ArrayLike<number>, s: ArrayLike<number>, r: number) {
   const rad = (r * Math.PI) / 180;
   const cos = Math.cos(rad);
   const sin = Math.sin(rad);
@@ -98,7 +98,13 @@ export function subpathOf(flat: ArrayLike<number>, closed: boolean, m: readonly 
   return { points, inTangents, outTangents, closed };
 }
 
-function readVertices(c: LottieContext, value: unknown, path: string, limit: number): LottieVertices {
+function readVertices(
+  c: LottieContext,
+  value: unknown,
+  path: string,
+  limit: number,
+  closedDefault = false,
+): LottieVertices {
   const shape = c.reader.object(Array.isArray(value) ? value[0] : value, path, 'a path object {v, i, o, c}');
   const read = (key: string) => {
     const list = c.reader.array(
@@ -122,7 +128,9 @@ function readVertices(c: LottieContext, value: unknown, path: string, limit: num
   }
   const flat: number[] = [];
   for (let k = 0; k < v.length; k++) flat.push(v[k]![0]!, v[k]![1]!, i[k]![0]!, i[k]![1]!, o[k]![0]!, o[k]![1]!);
-  return { flat, closed: c.reader.get(shape, 'c') === true };
+  // Bodymovin 4 writes the closedness on the `sh` item (`closed`), 5 on the path (`c`).
+  const closed = c.reader.get(shape, 'c');
+  return { flat, closed: closed === undefined ? closedDefault : closed === true };
 }
 
 function staticValue(c: LottieContext, tr: JSONObject, key: string, path: string, fallback: number[]): number[] {
@@ -198,7 +206,7 @@ export function readShapes(
         const ks = c.reader.object(c.reader.required(o, p, 'ks', 'the path'), keyPath(p, 'ks'));
         if (isAnimated(c, ks)) {
           const { keys } = readKeys(c, c.reader.get(ks, 'k'), keyPath(keyPath(p, 'ks'), 'k'), (v, q) =>
-            readVertices(c, v, q, limits.maxVertices),
+            readVertices(c, v, q, limits.maxVertices, c.reader.get(o, 'closed') === true),
           );
           const first = keys[0]!.s;
           keys.forEach((key, k) => {
@@ -223,7 +231,13 @@ export function readShapes(
           trackNames.push(trackName);
           closed.push(first.closed);
         } else {
-          const v = readVertices(c, c.reader.get(ks, 'k'), keyPath(keyPath(p, 'ks'), 'k'), limits.maxVertices);
+          const v = readVertices(
+            c,
+            c.reader.get(ks, 'k'),
+            keyPath(keyPath(p, 'ks'), 'k'),
+            limits.maxVertices,
+            c.reader.get(o, 'closed') === true,
+          );
           subpaths.push(subpathOf(v.flat, v.closed, matrix));
           trackNames.push(null);
           closed.push(v.closed);

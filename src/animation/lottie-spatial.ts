@@ -1,8 +1,8 @@
 /**
  * Lottie spatial keys: a position that moves along a cubic Bézier path between two keys (the `to`/`ti` handles), at
  * the arc length given by the key's easing. This is not a Hermite function of time, so it is sampled: each segment is
- * split into pieces whose ends carry the exact position and velocity, and the pieces are doubled until the Hermite
- * pieces are within the tolerance of the exact motion at every check point (docs/formulas.md F21).
+ * split into pieces whose ends carry the exact position and velocity, and pieces are halved where the Hermite
+ * interpolation is not within the tolerance of the exact motion at every check point (docs/lottie.md).
  *
  * The exact motion: with B(u) the Bézier (s_k, s_k + to, s_{k+1} + ti, s_{k+1}) of length L, s(u) its arc length and
  * e the easing Y(X⁻¹(x)) of the key's first dimension (lottie-web takes the first), the position at time fraction x
@@ -18,8 +18,8 @@ import type { LottieKey } from './lottie-keys.ts';
 /** Check points per piece (interior, evenly spaced) at which the sampled motion is compared with the exact one. */
 export const SPATIAL_CHECKS = 8;
 
-/** Pieces per spatial segment at most (the refinement doubles up to this). */
-export const MAX_SPATIAL_PIECES = 64;
+/** Bisection depth at most: pieces no shorter than 2⁻²⁰ of a key interval. */
+export const MAX_SPATIAL_DEPTH = 20;
 
 /** The sampled keys of a spatial position property, and the worst error found at the check points. */
 export interface SpatialSamples {
@@ -135,10 +135,56 @@ function hermiteAt(p0: number, v0: number, p1: number, v1: number, h: number, f:
   return (2 * f3 - 3 * f2 + 1) * p0 + (f3 - 2 * f2 + f) * h * v0 + (-2 * f3 + 3 * f2) * p1 + (f3 - f2) * h * v1;
 }
 
+interface Sample {
+  x: number;
+  value: number[];
+  velocity: number[];
+}
+
 /**
- * Samples the keys of a spatial property (module header): every key stays a key, and each spatial segment gets the
- * fewest power-of-two pieces whose Hermite interpolation is within `tolerance` at `SPATIAL_CHECKS` check points per
- * piece (a measured worst error, reported, not a proven bound). Hold keys give step segments.
+ * Adaptive bisection of [x0, x1]: a piece is kept when its Hermite interpolation is within `tolerance` of the exact
+ * motion at `SPATIAL_CHECKS` interior points, or at depth `MAX_SPATIAL_DEPTH`; otherwise it is halved. Pieces go to
+ * `out` in order (each with its start sample); returns the worst error found on the kept pieces.
+ */
+function refine(
+  m: Motion,
+  x0: number,
+  x1: number,
+  s0: { value: number[]; velocity: number[] },
+  s1: { value: number[]; velocity: number[] },
+  tolerance: number,
+  depth: number,
+  out: Sample[],
+): number {
+  const d = m.path.dimension;
+  const duration = m.h * (x1 - x0);
+  const value = new Array<number>(d);
+  const velocity = new Array<number>(d);
+  let error = 0;
+  for (let c = 1; c <= SPATIAL_CHECKS; c++) {
+    const f = c / (SPATIAL_CHECKS + 1);
+    exact(m, x0 + f * (x1 - x0), value, velocity);
+    let e2 = 0;
+    for (let j = 0; j < d; j++) {
+      e2 += (hermiteAt(s0.value[j]!, s0.velocity[j]!, s1.value[j]!, s1.velocity[j]!, duration, f) - value[j]!) ** 2;
+    }
+    error = Math.max(error, Math.sqrt(e2));
+  }
+  if (error <= tolerance || depth >= MAX_SPATIAL_DEPTH) {
+    out.push({ x: x0, value: s0.value, velocity: s0.velocity });
+    return error;
+  }
+  const xm = (x0 + x1) / 2;
+  const mid = { value: new Array<number>(d), velocity: new Array<number>(d) };
+  exact(m, xm, mid.value, mid.velocity);
+  const left = refine(m, x0, xm, s0, mid, tolerance, depth + 1, out);
+  return Math.max(left, refine(m, xm, x1, mid, s1, tolerance, depth + 1, out));
+}
+
+/**
+ * Samples the keys of a spatial property (module header): every key stays a key, and each spatial segment is bisected
+ * adaptively until its Hermite pieces are within `tolerance` at `SPATIAL_CHECKS` check points each (a measured worst
+ * error, reported, not a proven bound); an interior cusp becomes a key. Hold keys give step segments.
  * @param spatial per segment, the `to`/`ti` handles (null for a segment without them: a straight path).
  */
 export function sampleSpatial(
@@ -185,61 +231,18 @@ export function sampleSpatial(
             [cusp, 1],
           ];
     for (const [si, [x0, x1]] of spans.entries()) {
-      const span = x1! - x0!;
-      let pieces = 1;
-      let samples: { value: number[]; velocity: number[] }[] = [];
-      for (;;) {
-        samples = [];
-        for (let p = 0; p <= pieces; p++) {
-          const value = new Array<number>(d);
-          const velocity = new Array<number>(d);
-          // At the cusp the velocity is the one-sided limit: incoming at the end of span 0, outgoing at span 1's start.
-          const side = cusp === null ? 0 : p === pieces && si === 0 ? -1 : p === 0 && si === 1 ? 1 : 0;
-          exact(m, x0! + (span * p) / pieces, value, velocity, side);
-          samples.push({ value, velocity });
-        }
-        let error = 0;
-        const value = new Array<number>(d);
-        const velocity = new Array<number>(d);
-        for (let p = 0; p < pieces; p++) {
-          const s0 = samples[p]!;
-          const s1 = samples[p + 1]!;
-          for (let c = 1; c <= SPATIAL_CHECKS; c++) {
-            const f = c / (SPATIAL_CHECKS + 1);
-            exact(m, x0! + (span * (p + f)) / pieces, value, velocity);
-            let e2 = 0;
-            for (let j = 0; j < d; j++) {
-              const got = hermiteAt(
-                s0.value[j]!,
-                s0.velocity[j]!,
-                s1.value[j]!,
-                s1.velocity[j]!,
-                (h * span) / pieces,
-                f,
-              );
-              e2 += (got - value[j]!) ** 2;
-            }
-            error = Math.max(error, Math.sqrt(e2));
-          }
-        }
-        if (error <= tolerance || pieces >= MAX_SPATIAL_PIECES) {
-          worst = Math.max(worst, error);
-          break;
-        }
-        pieces *= 2;
+      // One-sided velocities at the cusp: incoming at the end of span 0, outgoing at the start of span 1.
+      const start = { value: new Array<number>(d), velocity: new Array<number>(d) };
+      const end = { value: new Array<number>(d), velocity: new Array<number>(d) };
+      exact(m, x0!, start.value, start.velocity, cusp !== null && si === 1 ? 1 : 0);
+      exact(m, x1!, end.value, end.velocity, cusp !== null && si === 0 ? -1 : 0);
+      if (si === 0) start.value = [...a.s];
+      const pieces: Sample[] = [];
+      worst = Math.max(worst, refine(m, x0!, x1!, start, end, tolerance, 0, pieces));
+      for (const [p, piece] of pieces.entries()) {
+        push(t0 + h * piece.x, piece.value, p === 0 ? incoming : piece.velocity, piece.velocity, 'hermite');
       }
-      for (let p = 0; p < pieces; p++) {
-        const sp = samples[p]!;
-        const first = si === 0 && p === 0;
-        push(
-          t0 + h * (x0! + (span * p) / pieces),
-          first ? [...a.s] : sp.value,
-          p === 0 ? incoming : sp.velocity,
-          sp.velocity,
-          'hermite',
-        );
-      }
-      incoming = samples[pieces]!.velocity;
+      incoming = end.velocity;
     }
   }
   const last = keys[keys.length - 1]!;
