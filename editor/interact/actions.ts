@@ -3,6 +3,8 @@
  * and tells the status line what happened.
  * @module
  */
+
+import { fromSVGPath } from 'hermite';
 import { built } from '../model/build.ts';
 import {
   clearSpline,
@@ -15,13 +17,30 @@ import {
   setSegmentBezier,
   setSegmentVector,
 } from '../model/commands.ts';
+import { modelFromSpline } from '../model/document.ts';
 import { tangentOfArrowMoved, tangentOfHandle } from '../model/handle-tips.ts';
-import type { KnotMode, Mode, Selection } from '../model/types.ts';
+import { subpathData } from '../model/io.ts';
+import {
+  copiedSubpaths,
+  deleteKnots,
+  deletePath,
+  joinEnds,
+  pastePath,
+  reverseSubpaths,
+  splitAt,
+  straightenSegments,
+  transformKnots,
+  translate,
+} from '../model/path-commands.ts';
+import { allRefs, selectedRefs } from '../model/paths.ts';
+import type { Content, KnotMode, Mode, Selection, SplineModel } from '../model/types.ts';
 import { handleTip } from '../view/handles.ts';
 import { segmentControls } from '../view/scene-segment.ts';
 import { screenPoint, zoomAbout } from '../view/viewport.ts';
+import { copiedModels, readClipboard, writeClipboard } from './clipboard.ts';
 import { type EditorContext, gestureKey } from './context.ts';
 import { describeTarget, fmt } from './describe.ts';
+import { currentRefs, selectKnots } from './selection.ts';
 
 export class Actions {
   readonly #ctx: EditorContext;
@@ -99,7 +118,7 @@ export class Actions {
     this.#apply(setKnotMode(store.content, sel.index, mode));
   }
 
-  /** Delete: the selected knot; while the pen draws, Backspace removes the last knot. */
+  /** Delete: the selected knots; while the pen draws, Backspace removes the last knot. */
   deleteSelection(lastWhileDrawing: boolean): void {
     const ctx = this.#ctx;
     const { store } = ctx;
@@ -110,8 +129,124 @@ export class Actions {
       return;
     }
     const sel = store.content.selection;
-    if (sel && 'index' in sel) this.#apply(removeKnot(store.content, sel.index));
+    if (sel?.kind === 'knots') this.#apply(deleteKnots(store.content, currentRefs(ctx)));
+    else if (sel && 'index' in sel) this.#apply(removeKnot(store.content, sel.index));
     else ctx.announce('Select a knot to delete');
+  }
+
+  // ---- Many knots and paths (Spline mode) ----------------------------------------------------------------------
+
+  /** Selects every knot of every visible path. */
+  selectAll(): void {
+    const ctx = this.#ctx;
+    if (ctx.store.mode !== 'spline') return;
+    const refs = allRefs(ctx.store.content.doc);
+    selectKnots(ctx, refs);
+    ctx.announce(refs.length ? `Selected all ${refs.length} knots` : 'Nothing to select');
+  }
+
+  /** What a copy takes: the selected knots' subpaths or runs, or the whole active path when nothing is selected. */
+  #copied(): SplineModel[] {
+    const { doc, selection } = this.#ctx.store.content;
+    const refs = selectedRefs(doc, selection);
+    if (refs.length) return copiedSubpaths(doc, refs);
+    return (doc.paths[doc.active.path]?.subpaths ?? []).filter((s) => s.knots.length >= 2);
+  }
+
+  /** Copies the selection (or the active path) as SVG path data. Returns whether there was something to copy. */
+  async copy(cut = false): Promise<boolean> {
+    const ctx = this.#ctx;
+    if (ctx.store.mode !== 'spline') return false;
+    const subs = this.#copied();
+    const d = subpathData(subs);
+    if (!d) {
+      ctx.announce('Select knots or a path to copy (two neighbouring knots at least)');
+      return false;
+    }
+    const where = await writeClipboard(d, subs);
+    const what = `${subs.length} subpath${subs.length === 1 ? '' : 's'}`;
+    const note = where === 'memory' ? ' (kept here: the system clipboard is not available)' : ' as SVG path data';
+    if (cut) {
+      const refs = currentRefs(ctx);
+      const c = ctx.store.content;
+      const edit = refs.length ? deleteKnots(c, refs) : deletePath(c, c.doc.active.path);
+      if (edit) ctx.store.apply({ ...edit, label: `Cut ${what}` });
+    }
+    ctx.announce(`${cut ? 'Cut' : 'Copied'} ${what}${note}`);
+    return true;
+  }
+
+  /** Pastes SVG path data (the editor's own copy exactly) as a new path; bad data changes nothing. */
+  pasteText(text: string): boolean {
+    const ctx = this.#ctx;
+    const { store } = ctx;
+    if (store.mode !== 'spline') this.setMode('spline');
+    const own = copiedModels(text);
+    let subs: readonly SplineModel[];
+    try {
+      subs = own ?? fromSVGPath(text).map((s) => modelFromSpline(s, undefined));
+    } catch (e) {
+      ctx.announce(`Could not paste: ${e instanceof Error ? e.message : String(e)}`);
+      throw e;
+    }
+    const same = text.trim() === this.#lastPasted;
+    this.#pastes = same ? this.#pastes + 1 : own ? 1 : 0;
+    this.#lastPasted = text.trim();
+    const off = PASTE_OFFSET * this.#pastes;
+    return this.#apply(pastePath(store.content, subs, [off, off], 'Pasted'));
+  }
+
+  #lastPasted = '';
+  #pastes = 0;
+
+  async paste(): Promise<void> {
+    const text = await readClipboard();
+    if (!text.trim()) {
+      this.#ctx.announce('The clipboard is empty');
+      return;
+    }
+    try {
+      this.pasteText(text);
+    } catch {
+      // Announced.
+    }
+  }
+
+  /** Duplicates the selection (or the active path) as a new path, offset a little. */
+  duplicate(): void {
+    const subs = this.#copied();
+    if (!subs.length) {
+      this.#ctx.announce('Select knots or a path to duplicate');
+      return;
+    }
+    this.#apply(pastePath(this.#ctx.store.content, subs, [PASTE_OFFSET, PASTE_OFFSET], 'Duplicated'));
+  }
+
+  #pathEdit(edit: Edit | null, why: string): void {
+    if (this.#ctx.store.mode !== 'spline') return;
+    if (!this.#apply(edit)) this.#ctx.announce(why);
+  }
+
+  join(): void {
+    this.#pathEdit(joinEnds(this.#ctx.store.content), 'Select two end knots of open subpaths to join them');
+  }
+
+  split(): void {
+    this.#pathEdit(
+      splitAt(this.#ctx.store.content),
+      'Select one inner knot (or any knot of a closed subpath) to split',
+    );
+  }
+
+  reverse(): void {
+    this.#pathEdit(reverseSubpaths(this.#ctx.store.content), 'Nothing to reverse');
+  }
+
+  straighten(): void {
+    this.#pathEdit(
+      straightenSegments(this.#ctx.store.content),
+      'Select two neighbouring knots, or the first knot of a segment',
+    );
   }
 
   finishPen(): void {
@@ -162,7 +297,7 @@ export class Actions {
       return k ? ` at (${fmt(k.x)}, ${fmt(k.y)}), ${k.mode}` : '';
     }
     const s = store.content.doc.segment;
-    if (t.kind === 'b1' || t.kind === 'b2' || t.kind === 'keys') return '';
+    if (t.kind === 'b1' || t.kind === 'b2' || t.kind === 'keys' || t.kind === 'knots') return '';
     const v = s[t.kind];
     return ` = (${fmt(v[0])}, ${fmt(v[1])})`;
   }
@@ -179,11 +314,24 @@ export class Actions {
     if (!repeat) {
       store.seal();
       this.nudgeKey = gestureKey('nudge');
+      this.#nudgeBase = store.content;
+      this.#nudged = [0, 0];
     }
     const key = this.nudgeKey;
     const c = store.content;
     let edit: Edit | null = null;
-    if ('index' in sel) {
+    if (sel.kind === 'knots') {
+      // One exact translation from the content before the first press of the repeat.
+      this.#nudged = [this.#nudged[0] + dx, this.#nudged[1] + dy];
+      const base = this.#nudgeBase ?? c;
+      const n = sel.items.length;
+      edit = transformKnots(
+        base,
+        selectedRefs(base.doc, base.selection),
+        translate(...this.#nudged),
+        `Moved ${n} knots`,
+      );
+    } else if ('index' in sel) {
       const k = c.doc.spline.knots[sel.index];
       if (!k) return;
       if (sel.kind === 'knot') edit = moveKnot(c, sel.index, [k.x + dx, k.y + dy]);
@@ -209,4 +357,9 @@ export class Actions {
   }
 
   nudgeKey = '';
+  #nudgeBase: Content | null = null;
+  #nudged: [number, number] = [0, 0];
 }
+
+/** A paste of the editor's own copy lands this far (world units) from the last one, down and right. */
+const PASTE_OFFSET = 10;

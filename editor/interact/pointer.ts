@@ -1,24 +1,46 @@
 /**
  * Pointer input on the canvas (mouse, pen and touch through Pointer Events). A press picks a gesture of `gestures/`
- * (drag a knot, a handle or a segment control, the pen, pan with Space-drag, the middle button or a drag on empty
- * canvas) and feeds it the moves past the drag threshold; double-click (or double-tap) inserts a knot on the curve;
+ * (drag a knot, a handle or a segment control, the pen, pan with Space-drag or the middle button; in Spline mode a
+ * drag on empty canvas box-selects, Shift-click adds a knot to the selection, and a selection of many knots moves,
+ * scales and rotates with its frame) and feeds it the moves past the drag threshold; double-click (or double-tap) inserts a knot on the curve;
  * hovering shows what a press would take; the wheel zooms about the pointer. One drag is one undo step.
  * @module
  */
 import { insertKnotAt, setClosed } from '../model/commands.ts';
-import type { Vec } from '../model/types.ts';
+import { addSubpath } from '../model/path-commands.ts';
+import { putSpline, reverseSpline } from '../model/paths.ts';
+import type { Content, Vec } from '../model/types.ts';
+import { frameCursor, frameHit, selectionFrame } from '../view/selection-frame.ts';
 import type { Target } from '../view/targets.ts';
 import { pointerToScreen, type ScreenPoint, screenToWorld, zoomAbout } from '../view/viewport.ts';
 import type { EditorContext } from './context.ts';
 import { fmt } from './describe.ts';
-import type { CanvasGesture } from './gesture.ts';
+import { announceSelection, type CanvasGesture } from './gesture.ts';
+import { boxSelect } from './gestures/box.ts';
 import { dragHandle } from './gestures/handle.ts';
 import { dragKnot } from './gestures/knot.ts';
 import { pan } from './gestures/pan.ts';
 import { penKnot, penTarget } from './gestures/pen.ts';
 import { dragSegmentControl } from './gestures/segment.ts';
+import { transformSelection } from './gestures/transform.ts';
 import { COARSE_RADIUS, FINE_RADIUS, hitTest } from './hit.ts';
 import { probeSegment } from './probe.ts';
+import { hitKnotRef, isSelected, selectKnots, toggleKnot } from './selection.ts';
+
+/**
+ * How a first press of the pen starts: with Shift, a new subpath in the active path; on a selected first knot of an
+ * open subpath, that subpath reversed so the pen continues from it; else (null) it continues the active subpath's
+ * last knot.
+ */
+function penStart(c: Content, shift: boolean): ((c: Content) => Content) | null {
+  if (shift && c.doc.spline.knots.length > 0) return (x) => addSubpath(x).content;
+  const sel = c.selection;
+  const model = c.doc.spline;
+  if (sel?.kind === 'knot' && sel.index === 0 && !model.closed && model.knots.length >= 2) {
+    return (x) => ({ doc: putSpline(x.doc, reverseSpline(x.doc.spline)), selection: x.selection });
+  }
+  return null;
+}
 
 /** A double click or tap: two presses within this time and distance. */
 const DOUBLE_MS = 400;
@@ -101,7 +123,7 @@ export class PointerController {
     const hit = hitTest(session, ctx.renderer.viewport, p, this.#radius(e));
     const w = this.#world(p);
     if (session.mode === 'segment') {
-      if (hit && hit.kind !== 'curve' && hit.kind !== 'keys' && !('index' in hit)) {
+      if (hit && hit.kind !== 'curve' && hit.kind !== 'keys' && hit.kind !== 'knots' && !('index' in hit)) {
         store.select(hit);
         return dragSegmentControl(ctx, hit.kind, w);
       }
@@ -120,18 +142,30 @@ export class PointerController {
         store.select(hit);
         return dragKnot(ctx, hit.index, w);
       }
-      return penKnot(ctx, w, { shift: e.shiftKey, ctrl: e.ctrlKey });
+      const start = ctx.penDrawing ? null : penStart(store.content, e.shiftKey);
+      return penKnot(ctx, w, { shift: e.shiftKey && !start, ctrl: e.ctrlKey }, start);
     }
+    const view = ctx.renderer.viewport;
+    const frame = selectionFrame(session, view);
+    const onFrame = frame ? frameHit(frame, p) : null;
+    if (frame && onFrame && onFrame !== 'move') return transformSelection(ctx, onFrame, frame.refs, frame, w);
     if (hit?.kind === 'in' || hit?.kind === 'out') {
       store.select(hit);
       return dragHandle(ctx, hit.index, hit.kind, w);
     }
-    if (hit?.kind === 'knot') {
-      store.select(hit);
-      return dragKnot(ctx, hit.index, w);
+    const ref = hitKnotRef(session, view, p, this.#radius(e));
+    if (ref) {
+      if (e.shiftKey) {
+        toggleKnot(ctx, ref);
+        announceSelection(ctx);
+        return null;
+      }
+      if (frame && isSelected(ctx, ref)) return transformSelection(ctx, 'move', frame.refs, frame, w);
+      selectKnots(ctx, [ref]);
+      return dragKnot(ctx, ref.index, w);
     }
-    if (!hit) store.select(null);
-    return pan(ctx, p);
+    if (frame && onFrame === 'move') return transformSelection(ctx, 'move', frame.refs, frame, w);
+    return boxSelect(ctx, w, e.shiftKey);
   }
 
   /** The second press of a double click or tap: insert a knot on the curve, or finish the pen on the last knot. */
@@ -212,7 +246,9 @@ export class PointerController {
         t.pen = { from: from && [from[0], from[1]], to: [at[0], at[1]] };
       } else t.pen = null;
     }
-    this.#cursor(null, t.hover, t.probe !== null);
+    const frame = session.mode === 'spline' && ctx.tool === 'select' ? selectionFrame(session, view) : null;
+    const onFrame = frame ? frameHit(frame, p) : null;
+    this.#cursor(onFrame ? frameCursor(onFrame) : null, t.hover, t.probe !== null);
     ctx.renderer.invalidate(false, true);
   }
 

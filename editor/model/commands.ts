@@ -6,6 +6,7 @@
 import type { HermiteSpline, TangentMethod } from 'hermite';
 import { built, currentR, isJoin, knotR, spacing } from './build.ts';
 import { tangentOfHandle } from './handle-tips.ts';
+import { putSpline } from './paths.ts';
 import type { Content, Knot, KnotMode, SegmentBasis, SegmentModel, Selection, SplineModel, Vec } from './types.ts';
 
 /** The result of a command. */
@@ -18,8 +19,9 @@ const same = (a: Vec, b: Vec) => a[0] === b[0] && a[1] === b[1];
 const scale = (v: Vec, s: number): Vec => [v[0] * s, v[1] * s];
 const norm = (v: Vec) => Math.hypot(v[0], v[1]);
 
+/** The active subpath replaced (`paths.ts` keeps the document's paths in step). */
 function withSpline(c: Content, spline: SplineModel, label: string, selection: Selection = c.selection): Edit {
-  return { content: { doc: { ...c.doc, spline }, selection }, label };
+  return { content: { doc: putSpline(c.doc, spline), selection }, label };
 }
 
 function withSegment(c: Content, segment: SegmentModel, label: string): Edit {

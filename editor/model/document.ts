@@ -46,6 +46,8 @@ import { built, ruleOptions, spacing } from './build.ts';
 import { newKnot } from './commands.ts';
 import { KNOTS, knotParts, knotsToJSON, readKnotState } from './knot-state.ts';
 import { getLong, type KnotParts, legacyKnotParts } from './legacy-meta.ts';
+import { PATHS, pathsToJSON, readPaths } from './path-state.ts';
+import { knotAt, newPath, refsFromString, refsToString, selectRefs, singlePathDoc, withPaths } from './paths.ts';
 import { keySelection } from './track.ts';
 import {
   type Animation,
@@ -74,6 +76,7 @@ const GRAPH_WINDOW = 'editor.graphWindow';
 
 export function selectionToString(s: Selection): string {
   if (!s) return '';
+  if (s.kind === 'knots') return refsToString(s.items);
   if (s.kind === 'keys') return `keys:${s.channel}:${s.indices.join(',')}`;
   return 'index' in s ? `${s.kind}:${s.index}` : s.kind;
 }
@@ -116,12 +119,13 @@ function interpolationOf(model: SplineModel, alphaUsed: number): SplineInterpola
   return rec as unknown as SplineInterpolation;
 }
 
-function splineEntry(model: SplineModel): HermiteDocumentEntryInit | null {
+/** The entry of a spline model: `spline` for the active subpath, a `subpath` entry for the others (`path-state.ts`). */
+export function splineEntry(model: SplineModel, name = 'spline', role = 'spline'): HermiteDocumentEntryInit | null {
   const b = built(model);
   if (!b.spline) return null;
-  const meta = { role: 'spline', alpha: model.alpha, tension: model.tension, closed: model.closed };
+  const meta = { role, alpha: model.alpha, tension: model.tension, closed: model.closed };
   return {
-    name: 'spline',
+    name,
     spline: b.spline,
     interpolation: interpolationOf(model, b.alpha),
     meta,
@@ -158,11 +162,15 @@ export function toDocument(session: Session): HermiteDocument {
   if (doc.spline.knots.length === 1 && first) {
     meta.soloKnot = first.z === 0 ? `${first.x},${first.y}` : `${first.x},${first.y},${first.z}`;
   }
+  const paths = pathsToJSON(doc, splineEntry);
   const extensions: JSONExtensions = {
     [ANIMATION]: animationToJSON(doc.animation),
     ...(session.graph ? { [GRAPH_WINDOW]: graphWindowToJSON(session.graph) } : {}),
+    ...(paths ? { [PATHS]: paths.value } : {}),
   };
-  const entries = [splineEntry(doc.spline), segmentEntry(doc.segment)].filter((e) => e !== null);
+  const entries = [splineEntry(doc.spline), segmentEntry(doc.segment), ...(paths?.entries ?? [])].filter(
+    (e) => e !== null,
+  );
   return createDocument(entries, { meta, extensions });
 }
 
@@ -232,7 +240,7 @@ export function modelFromSpline(spline: HermiteSpline, rec: SplineInterpolation 
   return { ...auto, knots: out };
 }
 
-function editorSpline(
+export function editorSpline(
   spline: HermiteSpline,
   rec: SplineInterpolation | undefined,
   meta: JSONMeta,
@@ -311,9 +319,10 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
     }
     const spline = modelFromSpline(entry.spline, entry.interpolation);
     const title = typeof meta.title === 'string' ? meta.title : entry.name;
+    const paths = [newPath(entry.name, [spline])];
     return {
       ...current,
-      content: { doc: { ...current.content.doc, title, spline }, selection: null },
+      content: { doc: withPaths({ ...current.content.doc, title }, paths, { path: 0, sub: 0 }), selection: null },
       mode: 'spline',
       views: { ...current.views, spline: null },
     };
@@ -347,10 +356,24 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
     : stored === undefined
       ? fallback
       : readAnimationJSON(stored, `extensions["${ANIMATION}"]`, fallback);
+  const base = { title, spline, segment, animation };
+  const stored2 = doc.extensions?.[PATHS];
+  const read = (e: (typeof entries)[number]) => {
+    if (e.spline.dimension !== 2) throw new RangeError(`The subpath entry ${e.name} must be 2D.`);
+    return editorSpline(e.spline, e.interpolation, e.meta ?? {}, knotParts(e));
+  };
+  const content = stored2 === undefined ? singlePathDoc(base) : readPaths(stored2, base, entries, read);
+  const selText = meta.selection;
+  const refs = typeof selText === 'string' ? refsFromString(selText) : null;
   return {
     content: {
-      doc: { title, spline, segment, animation },
-      selection: parseSelection(meta.selection, spline.knots.length, animation),
+      doc: content,
+      selection: refs
+        ? selectRefs(
+            content,
+            refs.filter((r) => knotAt(content, r)),
+          ).selection
+        : parseSelection(selText, content.spline.knots.length, animation),
     },
     mode,
     views: graphView

@@ -5,6 +5,7 @@
  */
 
 import { newKnot } from './commands.ts';
+import { singlePathDoc } from './paths.ts';
 import { DEFAULT_ANIMATION } from './track.ts';
 import { DEFAULT_OVERLAYS, type Doc, type Knot, type Session } from './types.ts';
 
@@ -30,7 +31,7 @@ function exampleKnots(): Knot[] {
 }
 
 export function exampleDoc(): Doc {
-  return {
+  return singlePathDoc({
     title: 'Cursive stroke',
     spline: { knots: exampleKnots(), closed: false, rule: 'catmull-rom', alpha: 0.5, tension: 0 },
     animation: DEFAULT_ANIMATION,
@@ -43,7 +44,7 @@ export function exampleDoc(): Doc {
       handleScale: 1 / 3,
       basis: 'hermite',
     },
-  };
+  });
 }
 
 export function exampleSession(): Session {

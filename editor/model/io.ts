@@ -7,7 +7,8 @@
 import { fromSVGPath, type HermiteSpline, splineFromJSON } from 'hermite';
 import { built, builtSegment, type Curve, RULE_NAMES, ruleOptions } from './build.ts';
 import { modelFromSpline, sessionFromJSON } from './document.ts';
-import type { SegmentModel, Session, SplineModel } from './types.ts';
+import { newPath, withPaths } from './paths.ts';
+import type { FillRule, PathModel, SegmentModel, Session, SplineModel } from './types.ts';
 
 /** An opened import: the new session and a line for the status. */
 export interface Imported {
@@ -29,31 +30,76 @@ function decodeEntities(s: string): string {
 
 /** The `d` attributes of the `<path>` elements of an SVG file, found by scanning its text. */
 export function svgPathData(text: string): string[] {
-  const out: string[] = [];
+  return svgPathTags(text).map((t) => t.d);
+}
+
+function svgPathTags(text: string): { d: string; fillRule: FillRule; id: string | null }[] {
+  const out: { d: string; fillRule: FillRule; id: string | null }[] = [];
   const withoutComments = text.replace(/<!--[\s\S]*?-->/g, '');
+  const attr = (tag: string, name: string) => {
+    const m = new RegExp(`\\s${name}\\s*=\\s*(?:"([^"]*)"|'([^']*)')`, 'i').exec(tag);
+    return m ? decodeEntities(m[1] ?? m[2] ?? '') : null;
+  };
   // A tag runs to the first '>' outside a quoted attribute value.
   for (const tag of withoutComments.matchAll(/<path\b(?:[^>"']|"[^"]*"|'[^']*')*>/gi)) {
-    const d = /\sd\s*=\s*(?:"([^"]*)"|'([^']*)')/i.exec(tag[0]);
-    if (d) out.push(decodeEntities(d[1] ?? d[2] ?? ''));
+    const d = attr(tag[0], 'd');
+    const rule =
+      attr(tag[0], 'fill-rule') ?? /fill-rule\s*:\s*(evenodd|nonzero)/i.exec(attr(tag[0], 'style') ?? '')?.[1];
+    if (d !== null) out.push({ d, fillRule: rule === 'evenodd' ? 'evenodd' : 'nonzero', id: attr(tag[0], 'id') });
   }
   return out;
 }
 
-function fromSplines(splines: HermiteSpline[], what: string, current: Session): Imported {
-  const first = splines[0];
-  if (!first) throw new RangeError(`${what} draws nothing: no subpath has a segment.`);
-  const spline = modelFromSpline(first, undefined);
-  const more = splines.length > 1 ? ` (the first of ${splines.length} subpaths)` : '';
+/** Every `<path>` of an SVG file, with its subpaths and fill rule. @throws when there is none, or bad path data. */
+function svgPaths(text: string, name: string): ReadPath[] {
+  const tags = svgPathTags(text);
+  if (tags.length === 0) throw new RangeError(`${name} has no <path d="…"> element.`);
+  return tags.map((t, i) => ({ name: t.id ?? `Path ${i + 1}`, fillRule: t.fillRule, subpaths: fromSVGPath(t.d) }));
+}
+
+/** One path read from SVG: its name, fill rule and subpaths. */
+export interface ReadPath {
+  readonly name: string;
+  readonly fillRule: FillRule;
+  readonly subpaths: readonly HermiteSpline[];
+}
+
+/** The subpaths of `paths` as editor models (2D splines with knots that match Catmull–Rom left auto). */
+export function readPathModels(paths: readonly ReadPath[]): PathModel[] {
+  return paths
+    .map((p) => ({
+      ...newPath(
+        p.name,
+        p.subpaths.map((s) => modelFromSpline(s, undefined)),
+      ),
+      fillRule: p.fillRule,
+    }))
+    .filter((p) => p.subpaths.length > 0);
+}
+
+function fromPaths(read: readonly ReadPath[], what: string, current: Session): Imported {
+  const paths = readPathModels(read);
+  if (paths.length === 0) throw new RangeError(`${what} draws nothing: no subpath has a segment.`);
+  const doc = withPaths(current.content.doc, paths, { path: 0, sub: 0 });
+  const subs = paths.reduce((n, p) => n + p.subpaths.length, 0);
+  const knots = paths.reduce((n, p) => n + p.subpaths.reduce((m, s) => m + s.knots.length, 0), 0);
+  const label =
+    paths.length === 1 && subs === 1
+      ? `Imported ${what}: ${knots} knots`
+      : `Imported ${what}: ${paths.length} path${paths.length === 1 ? '' : 's'}, ${subs} subpaths, ${knots} knots`;
   return {
     session: {
       ...current,
-      content: { doc: { ...current.content.doc, spline }, selection: null },
+      content: { doc, selection: null },
       mode: 'spline',
       views: { ...current.views, spline: null },
     },
-    label: `Imported ${what}: ${spline.knots.length} knots${more}`,
+    label,
   };
 }
+
+const fromSplines = (splines: HermiteSpline[], what: string, current: Session): Imported =>
+  fromPaths([{ name: 'Path 1', fillRule: 'nonzero', subpaths: splines }], what, current);
 
 /**
  * Reads text that is a JSON document, one spline's JSON, an SVG file or SVG path data, and opens it over
@@ -76,16 +122,12 @@ export function importText(text: string, name: string, current: Session): Import
       return fromSplines([spline], name, current);
     }
     const session = sessionFromJSON(text, current);
-    return { session, label: `Opened ${name}: ${session.content.doc.spline.knots.length} knots` };
+    const { paths, spline } = session.content.doc;
+    const more = paths.length > 1 ? ` (${paths.length} paths)` : '';
+    return { session, label: `Opened ${name}: ${spline.knots.length} knots${more}` };
   }
   if (trimmed[0] === '<') {
-    const paths = svgPathData(text);
-    if (paths.length === 0) throw new RangeError(`${name} has no <path d="…"> element.`);
-    return fromSplines(
-      paths.flatMap((d) => fromSVGPath(d)),
-      name,
-      current,
-    );
+    return fromPaths(svgPaths(text, name), name, current);
   }
   return fromSplines(fromSVGPath(text), name, current);
 }
@@ -116,6 +158,57 @@ export function svgFile(curve: Curve, title: string): string {
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${r(x)} ${r(y)} ${r(w)} ${r(h)}" width="${r(w)}" height="${r(h)}">`,
     `  <title>${xml(title)}</title>`,
     `  <path d="${d}" fill="none" stroke="#1f2a44" stroke-width="3" stroke-linecap="round" stroke-linejoin="round"/>`,
+    '</svg>',
+    '',
+  ].join('\n');
+}
+
+/** The SVG path data of subpaths: each subpath's exact `toSVGPath()` (with its `Z` when closed), in order. */
+export function subpathData(subpaths: readonly SplineModel[]): string {
+  return subpaths
+    .map((s) => built(s).spline?.toSVGPath() ?? '')
+    .filter((d) => d !== '')
+    .join(' ');
+}
+
+/**
+ * A standalone SVG file of every path of the document, in drawing order, each one `<path>` whose data is its
+ * subpaths' exact `toSVGPath()` and with its `fill-rule`; hidden paths are written with `visibility="hidden"`.
+ * Framed by the exact bounds of all of them. Null when no path has a segment.
+ */
+export function documentSVG(paths: readonly PathModel[], title: string): string | null {
+  const items = paths.map((p) => ({ p, d: subpathData(p.subpaths) })).filter((x) => x.d !== '');
+  if (items.length === 0) return null;
+  let x0 = Number.POSITIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y1 = Number.NEGATIVE_INFINITY;
+  for (const { p } of items) {
+    for (const s of p.subpaths) {
+      const spline = built(s).spline;
+      if (!spline) continue;
+      const { min, max } = spline.bounds();
+      x0 = Math.min(x0, min[0]!);
+      y0 = Math.min(y0, min[1]!);
+      x1 = Math.max(x1, max[0]!);
+      y1 = Math.max(y1, max[1]!);
+    }
+  }
+  const margin = Math.max(8, 0.05 * Math.max(x1 - x0, y1 - y0));
+  const r = (v: number) => String(Math.round(v * 1000) / 1000);
+  const w = x1 - x0 + 2 * margin;
+  const h = y1 - y0 + 2 * margin;
+  const body = items.map(({ p, d }) => {
+    const filled = p.subpaths.some((s) => s.closed);
+    const fill = filled ? 'fill="#1f2a44" fill-opacity="0.12"' : 'fill="none"';
+    const hidden = p.visible ? '' : ' visibility="hidden"';
+    return `  <path d="${d}" id="${xml(p.name)}" fill-rule="${p.fillRule}" ${fill} stroke="#1f2a44" stroke-width="3" stroke-linecap="round" stroke-linejoin="round"${hidden}/>`;
+  });
+  return [
+    '<?xml version="1.0" encoding="UTF-8"?>',
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${r(x0 - margin)} ${r(y0 - margin)} ${r(w)} ${r(h)}" width="${r(w)}" height="${r(h)}">`,
+    `  <title>${xml(title)}</title>`,
+    ...body,
     '</svg>',
     '',
   ].join('\n');

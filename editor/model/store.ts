@@ -132,6 +132,17 @@ export class Store {
     this.#emit('selection');
   }
 
+  /**
+   * Changes the selection and the active subpath without an undo step (a click on a knot of another subpath):
+   * `content` must differ from the present only in `selection`, `doc.active` and the `doc.spline` that follows it.
+   */
+  reselect(content: Content): void {
+    const c = this.#history.present;
+    if (c.doc === content.doc && JSON.stringify(c.selection) === JSON.stringify(content.selection)) return;
+    this.#history.replace(content);
+    this.#emit('selection');
+  }
+
   setMode(mode: Mode): void {
     if (mode === this.#mode) return;
     this.#mode = mode;

@@ -127,21 +127,57 @@ export interface Animation {
   readonly wrap: Readonly<Record<Channel, TrackWrap>>;
 }
 
+/** How a path's interior is decided: SVG's `fill-rule`. */
+export type FillRule = 'nonzero' | 'evenodd';
+
+/**
+ * One path of the document: ordered subpaths, each an open or closed spline with its own knots, and how it fills.
+ * Its subpaths are drawn as one compound shape (holes by the fill rule).
+ */
+export interface PathModel {
+  readonly name: string;
+  readonly visible: boolean;
+  readonly fillRule: FillRule;
+  readonly subpaths: readonly SplineModel[];
+}
+
+/** Which subpath Spline mode edits: its handles, the inspector, the pen and the 3D sweep are of this one. */
+export interface ActiveRef {
+  readonly path: number;
+  readonly sub: number;
+}
+
+/** One knot anywhere in the document: path, subpath and knot indices. */
+export interface KnotRef {
+  readonly path: number;
+  readonly sub: number;
+  readonly index: number;
+}
+
 /** The document: what is saved, exported and undone. */
 export interface Doc {
   readonly title: string;
+  /**
+   * The active subpath, `paths[active.path].subpaths[active.sub]` (the same object; an empty spline when there is no
+   * path). Every edit keeps the two in step (`paths.ts`).
+   */
   readonly spline: SplineModel;
+  /** Every path, in drawing order (the last on top). */
+  readonly paths: readonly PathModel[];
+  readonly active: ActiveRef;
   readonly segment: SegmentModel;
   /** The animation of Graph mode. */
   readonly animation: Animation;
 }
 
 /**
- * A selectable item. Spline mode: a knot or one of its handles; Segment mode: a control of the segment; Graph mode:
+ * A selectable item. Spline mode: a knot or one of its handles of the active subpath, or several knots of any
+ * subpaths (`knots`, in document order, never fewer than two); Segment mode: a control of the segment; Graph mode:
  * keys of one channel (indices increasing).
  */
 export type Selection =
   | { readonly kind: 'knot' | 'in' | 'out'; readonly index: number }
+  | { readonly kind: 'knots'; readonly items: readonly KnotRef[] }
   | { readonly kind: 'p0' | 'p1' | 'r0' | 'r1' | 'b1' | 'b2' }
   | { readonly kind: 'keys'; readonly channel: Channel; readonly indices: readonly number[] }
   | null;

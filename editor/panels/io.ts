@@ -9,7 +9,7 @@ import type { EditorContext } from '../interact/context.ts';
 import { built } from '../model/build.ts';
 import { previewClip } from '../model/clip-export.ts';
 import { toJSONDocument } from '../model/document.ts';
-import { currentCurve, importText, svgFile, typeScriptSnippet } from '../model/io.ts';
+import { currentCurve, documentSVG, importText, svgFile, typeScriptSnippet } from '../model/io.ts';
 import { animationRange, easingTrack, shiftAnimation } from '../model/track.ts';
 import { $, download } from './dom.ts';
 
@@ -134,6 +134,18 @@ export class ImportExport {
 
   exportSVG(): void {
     const { store } = this.#ctx;
+    if (store.mode !== 'segment') {
+      const { paths, title } = store.content.doc;
+      const text = documentSVG(paths, title);
+      if (!text) {
+        this.#ctx.announce('Nothing to export: no path has two knots');
+        return;
+      }
+      download(`${this.#title()}.svg`, new Blob([text], { type: 'image/svg+xml' }));
+      const n = paths.length;
+      this.#ctx.announce(`Exported the SVG file: ${n} path${n === 1 ? '' : 's'}, each exactly toSVGPath`);
+      return;
+    }
     const curve = currentCurve(store.session);
     if (!curve) {
       this.#ctx.announce('Nothing to export: the spline needs two knots');

@@ -14,6 +14,7 @@ import { handleTip } from './handles.ts';
 import { Layer, observeSize } from './layer.ts';
 import { drawDots } from './overlays.ts';
 import { type Palette, readPalette } from './palette.ts';
+import { drawBox } from './scene-paths.ts';
 import { drawSegmentScene, segmentControls } from './scene-segment.ts';
 import { drawSplineScene } from './scene-spline.ts';
 import type { Transient } from './targets.ts';
@@ -107,6 +108,14 @@ export class Renderer {
       includeCurve(b, builtSegment(s));
       for (const p of Object.values(segmentControls(s, true))) includePoint(b, p[0], p[1]);
       return b;
+    }
+    for (const p of session.content.doc.paths) {
+      if (!p.visible) continue;
+      for (const model of p.subpaths) {
+        for (const k of model.knots) includePoint(b, k.x, k.y);
+        const spline = built(model).spline;
+        if (spline) includeCurve(b, spline);
+      }
     }
     const model = session.content.doc.spline;
     for (const k of model.knots) includePoint(b, k.x, k.y);
@@ -202,6 +211,7 @@ export class Renderer {
         ctx.stroke();
       }
     }
+    if (t.box) drawBox(ctx, view, t.box, pal);
     if (t.probe) {
       const s = worldXYToScreen(view, t.probe.x, t.probe.y);
       ctx.beginPath();
@@ -261,7 +271,7 @@ export class Renderer {
       const spline = built(model).spline;
       return spline ? handleTip(spline, target.index, target.kind) : null;
     }
-    if (target.kind === 'keys') return null;
+    if (target.kind === 'keys' || target.kind === 'knots') return null;
     return segmentControls(session.content.doc.segment)[target.kind] ?? null;
   }
 }

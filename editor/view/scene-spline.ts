@@ -11,6 +11,7 @@ import { drawGrid } from './grid.ts';
 import { handleTip, isVisible, visibleHandles } from './handles.ts';
 import { drawComb, drawPolygon, drawTicks, strokeCurve, visibleSegments } from './overlays.ts';
 import type { Palette } from './palette.ts';
+import { drawOtherPaths, drawSelectionFrame, otherKnotsOnScreen } from './scene-paths.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
 
 /** Knot names are drawn for at most this many visible knots; continuity chips for at most {@link MAX_CHIPS}. */
@@ -34,12 +35,29 @@ export function drawSplineScene(
   session: Session,
   pal: Palette,
 ): void {
+  const ov = session.overlays;
+  if (ov.grid) drawGrid(ctx, ratio, view, pal);
+  const others = otherKnotsOnScreen(session, view);
+  drawOtherPaths(ctx, ratio, view, session, pal, others);
+  drawActive(ctx, ratio, view, session, pal, others);
+  drawSelectionFrame(ctx, view, session, pal);
+}
+
+/** The active subpath, with its handles, overlays and labels (nothing when its path is hidden). */
+function drawActive(
+  ctx: CanvasRenderingContext2D,
+  ratio: number,
+  view: Viewport,
+  session: Session,
+  pal: Palette,
+  others: readonly [number, number][],
+): void {
   const { doc, selection } = session.content;
+  if (doc.paths[doc.active.path]?.visible === false) return;
   const model = doc.spline;
   const b = built(model);
   const spline = b.spline;
   const ov = session.overlays;
-  if (ov.grid) drawGrid(ctx, ratio, view, pal);
   const segments = spline ? visibleSegments(spline, view) : [];
   if (spline) {
     if (ov.polygon) drawPolygon(ctx, view, spline, segments, pal);
@@ -99,7 +117,7 @@ export function drawSplineScene(
     ctx.strokeStyle = pal.hover;
     ctx.stroke();
   }
-  if (spline) drawLabels(ctx, view, spline, session, screen, visibleCount, pal);
+  if (spline) drawLabels(ctx, view, spline, session, [...screen, ...others], visibleCount, pal, n);
   else if (n === 1) {
     const [x, y] = screen[0]!;
     pill(ctx, 'P0', x, y - 20, pal.labelMuted, pal.labelBackground, `600 11px ${pal.font}`);
@@ -167,11 +185,11 @@ function drawLabels(
   screen: [number, number][],
   visibleCount: number,
   pal: Palette,
+  n: number,
 ): void {
   const names = visibleCount <= MAX_NAMES;
   const chips = session.overlays.continuity && visibleCount <= MAX_CHIPS;
   if (!names && !chips) return;
-  const n = spline.pointCount;
   const knots = spline.knots;
   const d1 = new Float64Array(2);
   const d2 = new Float64Array(2);

@@ -17,6 +17,8 @@ export interface Transient {
   pen: { from: [number, number] | null; to: [number, number] } | null;
   /** A pending out handle of the knot being pulled by the pen, world coordinates. */
   pull: { at: [number, number]; tip: [number, number] } | null;
+  /** A box selection's rubber band, world corners. */
+  box?: { a: [number, number]; b: [number, number] } | null;
 }
 
 export function emptyTransient(): Transient {

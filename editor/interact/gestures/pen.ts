@@ -6,7 +6,7 @@
  */
 import { addKnot, setHandle } from '../../model/commands.ts';
 import { tangentOfHandle } from '../../model/handle-tips.ts';
-import type { Vec } from '../../model/types.ts';
+import type { Content, Vec } from '../../model/types.ts';
 import type { EditorContext } from '../context.ts';
 import { gestureKey } from '../context.ts';
 import { fmt } from '../describe.ts';
@@ -24,13 +24,24 @@ export function penTarget(
   return { at: constrain(pointer, from, keys, ctx.renderer.viewport.scale), from };
 }
 
-/** Adds a knot for the pointer at `pointer` (world) with `keys` held, and returns the gesture that pulls it. */
-export function penKnot(ctx: EditorContext, pointer: Vec, keys: { shift: boolean; ctrl: boolean }): CanvasGesture {
+/**
+ * Adds a knot for the pointer at `pointer` (world) with `keys` held, and returns the gesture that pulls it. `start`
+ * first changes the content in the same undo step (a new subpath, or the subpath reversed to continue its first
+ * knot).
+ */
+export function penKnot(
+  ctx: EditorContext,
+  pointer: Vec,
+  keys: { shift: boolean; ctrl: boolean },
+  start: ((c: Content) => Content) | null = null,
+): CanvasGesture {
   const { store } = ctx;
-  const model = store.content.doc.spline;
-  const { at } = penTarget(ctx, pointer, keys);
   const key = gestureKey('pen');
-  store.apply(addKnot(store.content, at), key);
+  const first = start ? start(store.content) : store.content;
+  const model = first.doc.spline;
+  const last = model.knots.at(-1);
+  const at = constrain(pointer, last ? [last.x, last.y] : null, keys, ctx.renderer.viewport.scale);
+  store.apply(addKnot(first, at), key);
   ctx.penDrawing = true;
   ctx.transient.pen = null;
   ctx.transient.pull = null;
