@@ -24,6 +24,7 @@ import { APP_VERSION, serialize, sessionFromJSON, toJSONDocument } from '../edit
 import { EXAMPLE_CORNER, exampleSession } from '../editor/model/example.ts';
 import { HISTORY_LIMIT, History } from '../editor/model/history.ts';
 import { importText, svgFile, typeScriptSnippet } from '../editor/model/io.ts';
+import { singlePathDoc } from '../editor/model/paths.ts';
 import { Store } from '../editor/model/store.ts';
 import type { Session } from '../editor/model/types.ts';
 
@@ -262,7 +263,9 @@ describe('documents saved before document extensions (app version 1)', () => {
   // Saved by the editor of app version 1 (every structured part as chunked text in meta: anim and handles are
   // continued in anim.1 and handles.1), with the session that editor opened it as.
   const v1 = fixture('editor-v1.hermite.json');
-  const opened: Session = JSON.parse(fixture('editor-v1.session.json'));
+  // The single-spline editor's session, and that spline as the one path of a document of paths.
+  const single: Session = JSON.parse(fixture('editor-v1.session.json'));
+  const opened: Session = { ...single, content: { ...single.content, doc: singlePathDoc(single.content.doc) } };
 
   test('an old document opens as the editor that saved it opened it, and is saved again as version 2', () => {
     const meta = JSON.parse(v1).meta;
@@ -351,7 +354,9 @@ describe('import and export', () => {
     const file = `<?xml version="1.0"?><!-- <path d="M0 0 L 1 1"/> --><svg xmlns="http://www.w3.org/2000/svg"><script>alert(1)</script><path fill="none" d="${d.replace('S', '&#83;')}"/><path d='M 0 0 L 5 5'/></svg>`;
     const b = importText(file, 'icon.svg', current);
     expect(built(b.session.content.doc.spline).spline!.toSVGPath()).toBe(expected);
-    expect(b.label).toContain('first of 2');
+    // Every <path> is a path of the document now (the comment's is not: markup is scanned as text).
+    expect(b.label).toBe('Imported icon.svg: 2 paths, 2 subpaths, 6 knots');
+    expect(b.session.content.doc.paths.map((p) => p.subpaths.length)).toEqual([1, 1]);
   });
 
   test('bad input throws the library’s message', () => {

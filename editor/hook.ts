@@ -10,6 +10,11 @@ export interface HermiteHook {
   snapshot(): HermiteDocumentJSON;
   /** `toSVGPath()` of the curve of the current mode (the spline, or the weighted segment), or '' without one. */
   path(): string;
+  /**
+   * Every path of the document in drawing order: its name, visibility, fill rule, and the exact `toSVGPath()` of each
+   * subpath of two or more knots; `active` marks the active subpath ([path, subpath]).
+   */
+  paths(): { name: string; visible: boolean; fillRule: string; subpaths: string[]; knots: number }[];
   /** Where a world point is, in page (client) CSS pixels: what to give `page.mouse`. */
   worldToClient(x: number, y: number): { x: number; y: number };
   /** The world point under a client position. */

@@ -17,8 +17,10 @@ import { type Change, Store } from './model/store.ts';
 import type { Session, Tool } from './model/types.ts';
 import { SweepDock } from './panels/dock3d.ts';
 import { $, setText } from './panels/dom.ts';
+import { EditMenu } from './panels/edit-menu.ts';
 import { GraphView } from './panels/graph.ts';
 import { ImportExport } from './panels/io.ts';
+import { mirrorPaths, PathsPanel, pathsOf } from './panels/paths-panel.ts';
 import { SegmentPanel } from './panels/segment-panel.ts';
 import { SplinePanel } from './panels/spline-panel.ts';
 import { Toolbar } from './panels/toolbar.ts';
@@ -90,6 +92,11 @@ async function start(): Promise<void> {
   const segmentPanel = new SegmentPanel(ctx);
   const graph = new GraphView(store, announce, canvas);
   io.onOpened = () => renderer.refit();
+  io.onPastePath = (text) => {
+    if (!actions.pasteText(text)) throw new RangeError('the path data draws nothing');
+  };
+  const pathsPanel = new PathsPanel(ctx);
+  new EditMenu(actions);
   dock.onToggle = () => store.setDock3d(dock.isOpen);
 
   // ---- Autosave.
@@ -132,6 +139,7 @@ async function start(): Promise<void> {
     d.knots = String(model.knots.length);
     d.segments = String(built(model).spline?.segmentCount ?? 0);
     d.selection = selectionToString(session.content.selection);
+    mirrorPaths(d, session.content);
     d.revision = String(store.revision);
     d.undoDepth = String(store.history.depth);
     d.canUndo = String(store.history.canUndo);
@@ -160,6 +168,7 @@ async function start(): Promise<void> {
       if (store.mode !== 'spline' && dock.isOpen) void dock.setOpen(false); // the sweep is of the spline
       toolbar.update();
       if (store.mode === 'spline') splinePanel.update();
+      pathsPanel.update();
       dock.update();
       graph.update();
       mirror();
@@ -194,6 +203,7 @@ async function start(): Promise<void> {
   const hook: HermiteHook = Object.freeze({
     snapshot: () => toJSONDocument(store.session),
     path: () => currentCurve(store.session)?.toSVGPath() ?? '',
+    paths: () => pathsOf(store.content.doc),
     worldToClient(x: number, y: number) {
       const r = canvas.getBoundingClientRect();
       const s = worldXYToScreen(renderer.viewport, x, y);
@@ -218,6 +228,7 @@ async function start(): Promise<void> {
 
   toolbar.update();
   splinePanel.update();
+  pathsPanel.update();
   segmentPanel.update();
   graph.update();
   mirror();

@@ -31,8 +31,19 @@ export const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['Space + drag, middle drag', 'Pan'],
   ['F / Home', 'Frame everything'],
   ['M', 'Cycle Spline, Segment and Graph mode'],
+  ['Click / Shift + click', 'Select a knot of any path / add a knot to the selection'],
+  ['Drag on empty canvas', 'Box select (Shift: add to the selection)'],
+  ['Ctrl + A / Esc', 'Select every knot / clear the selection'],
+  [
+    'Drag the frame',
+    'Move the selection; its handles scale (Shift: proportional, Alt: about the centre); outside a corner rotates',
+  ],
+  ['Ctrl + C / X / V / D', 'Copy, cut, paste, duplicate knots and paths (SVG path data)'],
+  ['J / K', 'Join two selected end knots / split at the selected knot'],
+  ['R / L', 'Reverse the selected subpaths / make the selected segment straight'],
+  ['Shift + click (pen)', 'Start a new subpath in the same path; a selected first knot continues from there'],
   ['Ctrl + O', 'Open a JSON or SVG file'],
-  ['Ctrl + V', 'Paste a JSON document or SVG path data'],
+  ['Ctrl + V', 'Paste SVG path data as a new path, or open a pasted JSON document or SVG file'],
   ['?', 'Show these shortcuts'],
 ];
 
@@ -67,7 +78,11 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
       else if ((lower === 'z' && e.shiftKey) || lower === 'y') actions.redo();
       else if (lower === 'o') hooks.openFile();
       else if (lower === 's') hooks.saveNow();
-      else return;
+      else if (lower === 'a' && ctx.store.mode === 'spline' && onCanvas) actions.selectAll();
+      else if (lower === 'c' && ctx.store.mode === 'spline' && onCanvas) void actions.copy();
+      else if (lower === 'x' && ctx.store.mode === 'spline' && onCanvas) void actions.copy(true);
+      else if (lower === 'd' && ctx.store.mode === 'spline' && onCanvas) actions.duplicate();
+      else return; // Ctrl+V: the browser's paste event (panels/io.ts)
       e.preventDefault();
       return;
     }
@@ -143,6 +158,18 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
         break;
       case 'o':
         if (spline) actions.toggleClosed();
+        break;
+      case 'j':
+        if (spline) actions.join();
+        break;
+      case 'k':
+        if (spline) actions.split();
+        break;
+      case 'r':
+        if (spline) actions.reverse();
+        break;
+      case 'l':
+        if (spline) actions.straighten();
         break;
       case '?':
         hooks.showHelp();

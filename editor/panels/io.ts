@@ -5,6 +5,7 @@
  */
 
 import { exportGLTF, toCSSLinear } from 'hermite';
+import { lastCopy } from '../interact/clipboard.ts';
 import type { EditorContext } from '../interact/context.ts';
 import { built } from '../model/build.ts';
 import { previewClip } from '../model/clip-export.ts';
@@ -37,6 +38,8 @@ export class ImportExport {
   };
   /** Called after a successful import (the editor frames the new content). */
   onOpened: (() => void) | null = null;
+  /** Pastes SVG path data into the document (throws the parser's error); absent: path data opens as a document. */
+  onPastePath: ((text: string) => void) | null = null;
 
   constructor(ctx: EditorContext) {
     this.#ctx = ctx;
@@ -78,9 +81,21 @@ export class ImportExport {
     document.addEventListener('paste', (e) => {
       const active = document.activeElement;
       if (active instanceof HTMLInputElement || active instanceof HTMLTextAreaElement) return;
-      const text = e.clipboardData?.getData('text/plain');
+      const text = e.clipboardData?.getData('text/plain') || (this.onPastePath ? lastCopy() : '');
       if (!text) return;
       e.preventDefault();
+      const first = text.trim()[0];
+      if (this.onPastePath && first !== '{' && first !== '[' && first !== '<') {
+        // Path data: a new path in this document (an undo step), not a new document.
+        try {
+          this.onPastePath(text);
+          this.#hideError();
+        } catch (error) {
+          const message = error instanceof Error ? error.message : String(error);
+          this.showError(`pasted text: ${message}`);
+        }
+        return;
+      }
       this.open(text, 'pasted text');
     });
   }
