@@ -5,7 +5,7 @@
  * of the previous document form opens, and one that cannot be opened is kept aside, not overwritten.
  */
 import { readFile } from 'node:fs/promises';
-import { fromSVGPath, HermiteSpline, parseDocument } from 'hermite';
+import { fromSVGPath, HermiteSpline, parseDocument, parseSVG } from 'hermite';
 import type { BrowserContext, Page } from 'playwright-core';
 import { expect, test } from 'vitest';
 import { sessionFromJSON, toJSONDocument } from '../editor/model/document.ts';
@@ -215,7 +215,11 @@ test('a bad import shows the library’s error and leaves the document untouched
     [
       'evil.svg',
       '<svg xmlns="http://www.w3.org/2000/svg" onload="window.pwned=1"><path d="M 0 0 L 10 <img src=x onerror=window.pwned=2>"/></svg>',
-      libraryMessage(() => fromSVGPath('M 0 0 L 10 <img src=x onerror=window.pwned=2>')),
+      libraryMessage(() =>
+        parseSVG(
+          '<svg xmlns="http://www.w3.org/2000/svg" onload="window.pwned=1"><path d="M 0 0 L 10 <img src=x onerror=window.pwned=2>"/></svg>',
+        ),
+      ),
     ],
   ];
   for (const [name, text, message] of cases) {

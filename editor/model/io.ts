@@ -1,10 +1,10 @@
 /**
  * Import and export as text: JSON documents (the library's format, or one spline's JSON), SVG files and SVG path
- * data in; a standalone SVG, the JSON document and a TypeScript snippet out. Nothing here touches the DOM: an SVG
- * file is scanned as text for its `<path d="…">` attributes, never parsed as markup.
+ * data in; a standalone SVG of every path, the JSON document and a TypeScript snippet out. Nothing here touches the
+ * DOM: an SVG file is read by the library's `parseSVG`, a strict tokenizer, never as markup of the page.
  * @module
  */
-import { fromSVGPath, type HermiteSpline, splineFromJSON } from 'hermite';
+import { fromSVGPath, type HermiteSpline, parseSVG, splineFromJSON } from 'hermite';
 import { built, builtSegment, type Curve, RULE_NAMES, ruleOptions } from './build.ts';
 import { modelFromSpline, sessionFromJSON } from './document.ts';
 import { newPath, withPaths } from './paths.ts';
@@ -16,45 +16,21 @@ export interface Imported {
   readonly label: string;
 }
 
-const ENTITIES: Readonly<Record<string, string>> = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
-
-function decodeEntities(s: string): string {
-  return s.replace(/&(#x[0-9a-f]+|#\d+|[a-z]+);/gi, (whole, name: string) => {
-    if (name[0] === '#') {
-      const code = name[1] === 'x' || name[1] === 'X' ? Number.parseInt(name.slice(2), 16) : Number(name.slice(1));
-      return code > 0 && code < 0x110000 ? String.fromCodePoint(code) : whole;
-    }
-    return ENTITIES[name.toLowerCase()] ?? whole;
-  });
-}
-
-/** The `d` attributes of the `<path>` elements of an SVG file, found by scanning its text. */
-export function svgPathData(text: string): string[] {
-  return svgPathTags(text).map((t) => t.d);
-}
-
-function svgPathTags(text: string): { d: string; fillRule: FillRule; id: string | null }[] {
-  const out: { d: string; fillRule: FillRule; id: string | null }[] = [];
-  const withoutComments = text.replace(/<!--[\s\S]*?-->/g, '');
-  const attr = (tag: string, name: string) => {
-    const m = new RegExp(`\\s${name}\\s*=\\s*(?:"([^"]*)"|'([^']*)')`, 'i').exec(tag);
-    return m ? decodeEntities(m[1] ?? m[2] ?? '') : null;
-  };
-  // A tag runs to the first '>' outside a quoted attribute value.
-  for (const tag of withoutComments.matchAll(/<path\b(?:[^>"']|"[^"]*"|'[^']*')*>/gi)) {
-    const d = attr(tag[0], 'd');
-    const rule =
-      attr(tag[0], 'fill-rule') ?? /fill-rule\s*:\s*(evenodd|nonzero)/i.exec(attr(tag[0], 'style') ?? '')?.[1];
-    if (d !== null) out.push({ d, fillRule: rule === 'evenodd' ? 'evenodd' : 'nonzero', id: attr(tag[0], 'id') });
-  }
-  return out;
-}
-
-/** Every `<path>` of an SVG file, with its subpaths and fill rule. @throws when there is none, or bad path data. */
+/**
+ * Every drawn shape of an SVG file as a path, with its subpaths, fill rule and every transform applied (the
+ * library's `parseSVG`: a strict tokenizer, never the DOM; scripts and event attributes are ignored, entities and
+ * DOCTYPE refused, nothing fetched). Named after the element's `id`, else `Path n`.
+ * @throws the parser's error, or a RangeError when the file draws no shape.
+ */
 function svgPaths(text: string, name: string): ReadPath[] {
-  const tags = svgPathTags(text);
-  if (tags.length === 0) throw new RangeError(`${name} has no <path d="…"> element.`);
-  return tags.map((t, i) => ({ name: t.id ?? `Path ${i + 1}`, fillRule: t.fillRule, subpaths: fromSVGPath(t.d) }));
+  const doc = parseSVG(text);
+  if (doc.paths.length === 0)
+    throw new RangeError(`${name} has no shape to edit (no path, rect, circle, ellipse, line, polyline or polygon).`);
+  return doc.paths.map((p, i) => ({
+    name: doc.ids[i] ?? `Path ${i + 1}`,
+    fillRule: p.fillRule,
+    subpaths: p.subpaths,
+  }));
 }
 
 /** One path read from SVG: its name, fill rule and subpaths. */

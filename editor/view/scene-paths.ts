@@ -68,8 +68,8 @@ export function drawOtherPaths(
       ctx.globalAlpha = 1;
     }
   });
-  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  ctx.lineWidth = 2;
+  // A Path2D is stroked under the transform of the moment: the world's, with the width in world units.
+  ctx.lineWidth = 2 / view.scale;
   ctx.strokeStyle = pal.curve;
   ctx.stroke(strokes);
   ctx.restore();

@@ -31,6 +31,8 @@ export interface Frame {
 /** Half the side of a scale handle, and the reach of the rotate ring beyond a corner, CSS pixels. */
 export const HANDLE_HALF = 4.5;
 export const ROTATE_REACH = 18;
+/** The frame's margin around the knots, CSS pixels: a press on a knot takes the knot, not a handle. */
+export const PAD = 10;
 /** Frames smaller than this on screen show no edge handles (they would cover the knots). */
 const MIN_EDGE = 24;
 
@@ -53,7 +55,7 @@ export function selectionFrame(session: Session, view: Viewport): Frame | null {
   }
   const a = worldXYToScreen(view, x0, y0);
   const b = worldXYToScreen(view, x1, y1);
-  return { refs, min: [x0, y0], max: [x1, y1], x0: a.x - 6, y0: a.y - 6, x1: b.x + 6, y1: b.y + 6 };
+  return { refs, min: [x0, y0], max: [x1, y1], x0: a.x - PAD, y0: a.y - PAD, x1: b.x + PAD, y1: b.y + PAD };
 }
 
 /** The handles of a frame and where they are on screen. */
@@ -76,7 +78,7 @@ export function frameHandles(f: Frame): { handle: FrameHandle; x: number; y: num
 /** What a press at `p` takes of the frame: a handle, the inside (`move`), or nothing. */
 export function frameHit(f: Frame, p: ScreenPoint): FrameHandle | 'move' | null {
   for (const h of frameHandles(f)) {
-    if (Math.abs(p.x - h.x) <= HANDLE_HALF + 2 && Math.abs(p.y - h.y) <= HANDLE_HALF + 2) return h.handle;
+    if (Math.abs(p.x - h.x) <= HANDLE_HALF + 1.5 && Math.abs(p.y - h.y) <= HANDLE_HALF + 1.5) return h.handle;
   }
   const inside = p.x >= f.x0 && p.x <= f.x1 && p.y >= f.y0 && p.y <= f.y1;
   if (inside) return 'move';
