@@ -68,9 +68,7 @@ test('a multi-contour icon imports whole; a box selection moves as one step and 
     ['ring', 'evenodd', 2],
     ['dot', 'nonzero', 1],
   ]);
-  lib.paths.forEach((p, i) => {
-    p.subpaths.forEach((s, j) => expect(got[i]!.subpaths[j]).toBe(s.toSVGPath()));
-  });
+  expect(got.map((p) => p.subpaths)).toEqual(lib.paths.map((p) => p.subpaths.map((s) => s.toSVGPath())));
   // The group's translate(-20, -30): the ring's outer corner is at (40, 30). A closing Z after a line back to the
   // start adds no segment: four knots, four segments.
   const outer = splinesOf(got[0]!.subpaths[0]!)[0]!;
