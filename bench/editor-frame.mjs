@@ -1,5 +1,6 @@
 #!/usr/bin/env node
-// The editor's frame time: dragging one knot of a 2,000-knot spline in headless Chromium.
+// The editor's frame time: dragging one knot of a 2,000-knot spline in headless Chromium, and one knot of a
+// 2,000-knot compound document (40 paths of two closed subpaths of 25 knots each, imported as SVG).
 //
 // Builds the app, serves it on 127.0.0.1 (a free port), opens it in Debian's Chromium, imports a 2,000-knot document
 // through the app's own file input (every knot auto, Catmull–Rom with α = ½, so each move re-interpolates), frames
@@ -65,6 +66,45 @@ function bigDocument(n) {
       },
     ],
   };
+}
+
+/**
+ * A compound SVG of `n` knots: a grid of 40 ring-shaped paths (evenodd), each an outer and an inner closed wavy
+ * contour of n / 80 cubic segments (Catmull–Rom control points, so every knot is a smooth manual knot once imported).
+ */
+function compoundSVG(n) {
+  const per = Math.max(3, Math.round(n / 80));
+  const contour = (cx, cy, r, wave, reverse) => {
+    const pts = [];
+    for (let i = 0; i < per; i++) {
+      const a = ((reverse ? -i : i) / per) * 2 * Math.PI;
+      const rr = r + wave * Math.sin(5 * a);
+      pts.push([cx + rr * Math.cos(a), cy + rr * Math.sin(a)]);
+    }
+    const f = (v) => v.toFixed(3);
+    let d = `M ${f(pts[0][0])} ${f(pts[0][1])}`;
+    for (let i = 0; i < per; i++) {
+      const p0 = pts[(i + per - 1) % per];
+      const p1 = pts[i];
+      const p2 = pts[(i + 1) % per];
+      const p3 = pts[(i + 2) % per];
+      const c1 = [p1[0] + (p2[0] - p0[0]) / 6, p1[1] + (p2[1] - p0[1]) / 6];
+      const c2 = [p2[0] - (p3[0] - p1[0]) / 6, p2[1] - (p3[1] - p1[1]) / 6];
+      d += ` C ${f(c1[0])} ${f(c1[1])} ${f(c2[0])} ${f(c2[1])} ${f(p2[0])} ${f(p2[1])}`;
+    }
+    return `${d} Z`;
+  };
+  const paths = [];
+  for (let row = 0; row < 5; row++) {
+    for (let col = 0; col < 8; col++) {
+      const cx = 80 + col * 150;
+      const cy = 80 + row * 150;
+      paths.push(
+        `<path id="ring ${row * 8 + col + 1}" fill-rule="evenodd" d="${contour(cx, cy, 60, 6, false)} ${contour(cx, cy, 30, 4, true)}"/>`,
+      );
+    }
+  }
+  return `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 1280 800">\n${paths.join('\n')}\n</svg>\n`;
 }
 
 const stats = (xs) => {
@@ -171,19 +211,45 @@ try {
   const results = [await measure(page, 'default overlays (control polygon, continuity, grid)')];
   for (const key of ['comb', 'ticks', 'dots']) await page.check(`input[data-overlay="${key}"]`);
   results.push(await measure(page, 'every overlay (+ curvature comb, arc-length ticks, speed dots)'));
+  for (const key of ['comb', 'ticks', 'dots']) await page.uncheck(`input[data-overlay="${key}"]`);
+  // The compound document: every path drawn, the active subpath with its handles and labels.
+  const svg = compoundSVG(KNOTS);
+  await page.setInputFiles('#file', { name: 'compound.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
+  await page.waitForFunction(
+    (n) => document.querySelector('#editor').dataset.totalKnots === String(n),
+    80 * Math.round(KNOTS / 80),
+  );
+  const counts = await page.evaluate(() => ({ ...document.querySelector('#editor').dataset }));
+  console.log(
+    `\nCompound document: ${counts.paths} paths, ${counts.subpaths} subpaths, ${counts.totalKnots} knots (SVG ${(svg.length / 1024).toFixed(0)} KiB)`,
+  );
+  results.push(await measure(page, 'compound document, default overlays (drag a knot of one subpath)'));
   if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
   const p95 = results[0].work.p95;
   console.log(
     `\nResult: dragging a knot of a ${KNOTS}-knot spline costs ${ms(results[0].work.median)} per frame (p95 ${ms(p95)}); budget ${BUDGET} ms.`,
   );
-  failed = args.includes('--check') && !(p95 < BUDGET);
+  const compound = results[2];
+  console.log(
+    `Result: dragging a knot of the ${counts.totalKnots}-knot compound document costs ${ms(compound.work.median)} per frame (p95 ${ms(compound.work.p95)}).`,
+  );
+  failed = args.includes('--check') && !(p95 < BUDGET && compound.work.p95 < BUDGET);
   // For bench/run.mjs (row W7): the default-overlay figures, in milliseconds.
   const artifacts = fileURLToPath(new URL('../artifacts/', import.meta.url));
   await mkdir(artifacts, { recursive: true });
-  const [main, all] = results;
+  const [main, all, comp] = results;
   const summary = { knots: KNOTS, frames: FRAMES, medianMs: main.work.median, p95Ms: p95, maxMs: main.work.max };
   const everyOverlay = { medianMs: all.work.median, p95Ms: all.work.p95 };
-  await writeFile(join(artifacts, 'editor-frame.json'), `${JSON.stringify({ ...summary, everyOverlay }, null, 2)}\n`);
+  const compoundDoc = {
+    knots: Number(counts.totalKnots),
+    paths: Number(counts.paths),
+    medianMs: comp.work.median,
+    p95Ms: comp.work.p95,
+  };
+  await writeFile(
+    join(artifacts, 'editor-frame.json'),
+    `${JSON.stringify({ ...summary, everyOverlay, compound: compoundDoc }, null, 2)}\n`,
+  );
 } finally {
   await browser?.close();
   await server?.close();

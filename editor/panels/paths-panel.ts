@@ -31,7 +31,8 @@ export class PathsPanel {
     fillRule: $('#path-fill-rule', HTMLSelectElement),
     title: $('#doc-title', HTMLInputElement),
   };
-  #shown: { paths: Doc['paths']; active: number } | null = null;
+  /** What the list shows (names, visibility, sizes, order, the active path): rebuilt only when it changes. */
+  #shown = '';
 
   constructor(ctx: EditorContext) {
     this.#ctx = ctx;
@@ -127,9 +128,12 @@ export class PathsPanel {
     const active = doc.paths[doc.active.path];
     el.fillRule.disabled = !active;
     if (active && el.fillRule.value !== active.fillRule) el.fillRule.value = active.fillRule;
-    const shown = this.#shown;
-    if (shown && shown.paths === doc.paths && shown.active === doc.active.path) return;
-    this.#shown = { paths: doc.paths, active: doc.active.path };
+    const shown = JSON.stringify([
+      doc.active.path,
+      doc.paths.map((p) => [p.name, p.visible, p.fillRule, p.subpaths.length, p.subpaths.map((s) => s.knots.length)]),
+    ]);
+    if (shown === this.#shown) return;
+    this.#shown = shown;
     // Top of the drawing first.
     const rows = doc.paths.map((_, i) => this.#row(doc, i)).reverse();
     el.list.replaceChildren(...rows);

@@ -7,13 +7,29 @@
  */
 import { built } from '../model/build.ts';
 import { knotAt, selectedRefs } from '../model/paths.ts';
-import type { Session } from '../model/types.ts';
+import type { Session, SplineModel } from '../model/types.ts';
 import type { Palette } from './palette.ts';
 import { frameHandles, HANDLE_HALF, selectionFrame } from './selection-frame.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
 
 /** The ring radius of a knot of an inactive subpath, CSS pixels. */
 export const OTHER_KNOT_RADIUS = 3.5;
+/** Above this many knots of inactive subpaths on screen, they are drawn as small squares. */
+const DENSE_OTHER_KNOTS = 300;
+
+/** Each subpath's outline in world units, made once per (immutable) model: a drag rebuilds only its own. */
+const outlines = new WeakMap<SplineModel, Path2D | null>();
+
+function outline(model: SplineModel): Path2D | null {
+  let p = outlines.get(model);
+  if (p === undefined) {
+    const spline = built(model).spline;
+    p = spline ? new Path2D() : null;
+    if (spline && p) spline.drawTo(p);
+    outlines.set(model, p);
+  }
+  return p;
+}
 
 const onScreen = (view: Viewport, x: number, y: number) =>
   x > -20 && y > -20 && x < view.width + 20 && y < view.height + 20;
@@ -53,13 +69,13 @@ export function drawOtherPaths(
     const fill = new Path2D();
     let filled = false;
     p.subpaths.forEach((s, si) => {
-      const spline = built(s).spline;
-      if (!spline) return;
-      if (spline.closed) {
-        spline.drawTo(fill);
+      const o = outline(s);
+      if (!o) return;
+      if (built(s).closed) {
+        fill.addPath(o);
         filled = true;
       }
-      if (pi !== doc.active.path || si !== doc.active.sub) spline.drawTo(strokes);
+      if (pi !== doc.active.path || si !== doc.active.sub) strokes.addPath(o);
     });
     if (filled) {
       ctx.fillStyle = pal.curveGhost;
@@ -74,11 +90,15 @@ export function drawOtherPaths(
   ctx.stroke(strokes);
   ctx.restore();
   if (knots.length === 0) return;
+  // Many knots are small squares: thousands of arcs cost milliseconds a frame, rects almost nothing.
   const rings = new Path2D();
-  const r = knots.length > 600 ? 2.5 : OTHER_KNOT_RADIUS;
+  const dense = knots.length > DENSE_OTHER_KNOTS;
   for (const [x, y] of knots) {
-    rings.moveTo(x + r, y);
-    rings.arc(x, y, r, 0, 2 * Math.PI);
+    if (dense) rings.rect(x - 2, y - 2, 4, 4);
+    else {
+      rings.moveTo(x + OTHER_KNOT_RADIUS, y);
+      rings.arc(x, y, OTHER_KNOT_RADIUS, 0, 2 * Math.PI);
+    }
   }
   ctx.fillStyle = pal.knotFill;
   ctx.fill(rings);

@@ -117,11 +117,28 @@ function drawActive(
     ctx.strokeStyle = pal.hover;
     ctx.stroke();
   }
-  if (spline) drawLabels(ctx, view, spline, session, [...screen, ...others], visibleCount, pal, n);
+  if (spline) drawLabels(ctx, view, spline, session, [...screen, ...near(screen, others)], visibleCount, pal, n);
   else if (n === 1) {
     const [x, y] = screen[0]!;
     pill(ctx, 'P0', x, y - 20, pal.labelMuted, pal.labelBackground, `600 11px ${pal.font}`);
   }
+}
+
+/** The points of `others` that a label of a knot at `screen` could reach (within 80 CSS pixels of their box). */
+function near(screen: readonly [number, number][], others: readonly [number, number][]): [number, number][] {
+  if (others.length === 0 || screen.length === 0) return [];
+  let x0 = Number.POSITIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y1 = Number.NEGATIVE_INFINITY;
+  for (const [x, y] of screen) {
+    x0 = Math.min(x0, x);
+    y0 = Math.min(y0, y);
+    x1 = Math.max(x1, x);
+    y1 = Math.max(y1, y);
+  }
+  const m = 80;
+  return others.filter(([x, y]) => x > x0 - m && x < x1 + m && y > y0 - m && y < y1 + m);
 }
 
 function drawHandles(
