@@ -7,7 +7,6 @@
 import { fromSVGPath } from 'hermite';
 import { built } from '../model/build.ts';
 import {
-  clearSpline,
   type Edit,
   moveKnot,
   removeKnot,
@@ -21,6 +20,7 @@ import { modelFromSpline } from '../model/document.ts';
 import { tangentOfArrowMoved, tangentOfHandle } from '../model/handle-tips.ts';
 import { subpathData } from '../model/io.ts';
 import {
+  addPath,
   copiedSubpaths,
   deleteKnots,
   deletePath,
@@ -103,9 +103,10 @@ export class Actions {
   newSpline(): void {
     const ctx = this.#ctx;
     this.setMode('spline');
-    this.#apply(clearSpline(ctx.store.content));
+    // A new empty path on top (the others stay); an empty active subpath is drawn into as it is.
+    if (ctx.store.content.doc.spline.knots.length > 0) this.#apply(addPath(ctx.store.content));
     ctx.setTool('pen');
-    ctx.announce('New spline: click to add knots, drag to pull out tangents; Enter or Esc finishes');
+    ctx.announce('New path: click to add knots, drag to pull out tangents; Enter or Esc finishes');
   }
 
   setKnotMode(mode: KnotMode): void {

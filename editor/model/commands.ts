@@ -230,12 +230,6 @@ export function setClosed(c: Content, closed: boolean): Edit | null {
   return withSpline(c, { ...model, closed }, closed ? 'Closed the spline' : 'Opened the spline');
 }
 
-export function clearSpline(c: Content): Edit | null {
-  const model = c.doc.spline;
-  if (model.knots.length === 0) return null;
-  return withSpline(c, { ...model, knots: [], closed: false }, 'New spline', null);
-}
-
 // ---- Segment mode -----------------------------------------------------------------------------------------------
 
 export function setSegmentVector(c: Content, key: 'p0' | 'p1' | 'r0' | 'r1', v: Vec): Edit | null {

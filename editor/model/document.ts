@@ -15,7 +15,8 @@
  * - `segment` entry `meta`: `role`, `weight`, `handleScale`, `basis`.
  * Documents of app version 1 kept the extensions' state as text in chunked `meta` strings; they open as before
  * (`legacy-meta.ts`).
- * A document without `app` meta (any library document) is opened by reading its first 2D spline: knots whose
+ * A document without `app` meta (any library document) opens its compound `paths`, every one, when it has them;
+ * else its first 2D spline: knots whose
  * tangents are what the rule gives become auto, the others keep their tangents exactly.
  * @module
  */
@@ -311,6 +312,23 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
   const meta = doc.meta ?? {};
   const isEditor = meta.app === APP;
   const entries = doc.splines;
+  if (!isEditor && doc.paths?.length) {
+    // A library document of compound paths: every path, every subpath.
+    const paths = doc.paths.map((e) => ({
+      ...newPath(
+        e.name,
+        e.path.subpaths.map((s) => modelFromSpline(s, undefined)),
+      ),
+      fillRule: e.path.fillRule,
+    }));
+    const title = typeof meta.title === 'string' ? meta.title : (doc.paths[0]?.name ?? current.content.doc.title);
+    return {
+      ...current,
+      content: { doc: withPaths({ ...current.content.doc, title }, paths, { path: 0, sub: 0 }), selection: null },
+      mode: 'spline',
+      views: { ...current.views, spline: null },
+    };
+  }
   if (!isEditor) {
     const entry = entries.find((e) => e.spline.dimension === 2);
     if (!entry) {
