@@ -291,4 +291,39 @@ test('export SVG reads back as the same paths, named after the edited title; a s
   await ep.close();
 });
 
+test('the pen continues a selected first knot, and Shift starts a new subpath in the same path', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  await openSVG(page, 'line.svg', '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 100 100 L 200 100 L 300 150"/></svg>');
+  await expect.poll(() => data(page, 'total-knots')).toBe('3');
+  // (The view frames the line: every click below is on the canvas, away from the knots.)
+  // Select the first knot, take the pen, click: the subpath continues from that end (reversed, the same curve).
+  await page.mouse.click(...xy(await toClient(page, 100, 100)));
+  await page.keyboard.press('p');
+  await page.mouse.click(...xy(await toClient(page, 150, 145)));
+  const one = splinesOf((await paths(page))[0]!.subpaths[0]!)[0]!;
+  expect(one.pointCount).toBe(4);
+  expect(Array.from(one.knotPoint(2))).toEqual([100, 100]);
+  const end = await toWorld(page, ...xy(await toClient(page, 150, 145)));
+  expect(one.knotPoint(3)[0]).toBeCloseTo(end.x, 3);
+  // Finish, then Shift-click with the pen: a new subpath of the same path, drawn on by the next clicks.
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('p');
+  await page.keyboard.down('Shift');
+  await page.mouse.click(...xy(await toClient(page, 120, 130)));
+  await page.keyboard.up('Shift');
+  await page.mouse.click(...xy(await toClient(page, 250, 110)));
+  const now = await paths(page);
+  expect(now.length).toBe(1);
+  expect(now[0]!.subpaths.length).toBe(2);
+  expect(await data(page, 'active')).toBe('0.1');
+  expect(await data(page, 'knots')).toBe('2');
+  // Each pen click is one undo step (the new subpath with its first knot is one).
+  await page.keyboard.press('Control+z');
+  await page.keyboard.press('Control+z');
+  expect((await paths(page))[0]!.subpaths.length).toBe(1);
+  expectNoProblems(ep);
+  await ep.close();
+});
+
 const xy = (p: { x: number; y: number }): [number, number] => [p.x, p.y];
