@@ -108,3 +108,31 @@ export function download(name: string, blob: Blob): void {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
+
+/**
+ * A drop-down menu of the top bar: the button opens and closes it (focusing its first item), Esc closes it back to
+ * the button, a press outside any menu closes it. Returns the function that closes it.
+ */
+export function bindMenu(button: HTMLButtonElement, menu: HTMLElement): () => void {
+  const close = () => {
+    menu.hidden = true;
+    button.setAttribute('aria-expanded', 'false');
+  };
+  button.addEventListener('click', () => {
+    const open = menu.hidden;
+    menu.hidden = !open;
+    button.setAttribute('aria-expanded', String(open));
+    if (open) menu.querySelector('button')?.focus();
+  });
+  menu.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape') {
+      close();
+      button.focus();
+      e.stopPropagation();
+    }
+  });
+  document.addEventListener('pointerdown', (e) => {
+    if (!(e.target as Element).closest('.menu')) close();
+  });
+  return close;
+}

@@ -4,32 +4,13 @@
  * @module
  */
 import type { Actions } from '../interact/actions.ts';
-import { $ } from './dom.ts';
+import { $, bindMenu } from './dom.ts';
 
 export class EditMenu {
   constructor(actions: Actions) {
     const button = $('#edit-button', HTMLButtonElement);
     const menu = $('#edit-menu', HTMLElement);
-    const close = () => {
-      menu.hidden = true;
-      button.setAttribute('aria-expanded', 'false');
-    };
-    button.addEventListener('click', () => {
-      const open = menu.hidden;
-      menu.hidden = !open;
-      button.setAttribute('aria-expanded', String(open));
-      if (open) menu.querySelector('button')?.focus();
-    });
-    menu.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') {
-        close();
-        button.focus();
-        e.stopPropagation();
-      }
-    });
-    document.addEventListener('pointerdown', (e) => {
-      if (!(e.target as Element).closest('.menu')) close();
-    });
+    const close = bindMenu(button, menu);
     const run: Record<string, () => void> = {
       copy: () => void actions.copy(),
       cut: () => void actions.copy(true),

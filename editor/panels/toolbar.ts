@@ -7,7 +7,7 @@ import type { EditorContext } from '../interact/context.ts';
 import { SHORTCUTS } from '../interact/keyboard.ts';
 import { OVERLAY_KEYS, type Overlays } from '../model/types.ts';
 import type { SweepDock } from './dock3d.ts';
-import { $ } from './dom.ts';
+import { $, bindMenu } from './dom.ts';
 import { GRAPH_SHORTCUTS } from './graph-keys.ts';
 import type { ImportExport } from './io.ts';
 
@@ -62,26 +62,7 @@ export class Toolbar {
     });
     $('#new', HTMLButtonElement).addEventListener('click', () => actions.newSpline());
     $('#open', HTMLButtonElement).addEventListener('click', () => io.pickFile());
-    const closeMenu = () => {
-      el.exportMenu.hidden = true;
-      el.exportButton.setAttribute('aria-expanded', 'false');
-    };
-    el.exportButton.addEventListener('click', () => {
-      const open = el.exportMenu.hidden;
-      el.exportMenu.hidden = !open;
-      el.exportButton.setAttribute('aria-expanded', String(open));
-      if (open) el.exportMenu.querySelector('button')?.focus();
-    });
-    el.exportMenu.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') {
-        closeMenu();
-        el.exportButton.focus();
-        e.stopPropagation();
-      }
-    });
-    document.addEventListener('pointerdown', (e) => {
-      if (!(e.target as Element).closest('.menu')) closeMenu();
-    });
+    const closeMenu = bindMenu(el.exportButton, el.exportMenu);
     const item = (id: string, run: () => void) =>
       $(id, HTMLButtonElement).addEventListener('click', () => {
         closeMenu();
