@@ -109,6 +109,7 @@ test('a multi-contour icon imports whole; a box selection moves as one step and 
   await page.locator('#view').focus();
   await page.keyboard.press('Control+a');
   expect(await data(page, 'selected')).toBe('12');
+  await shot(page, 'e2e-paths-select-all');
   const all = await paths(page);
   const depth2 = await undoDepth(page);
   const frame = await page.evaluate(() => {
