@@ -295,7 +295,11 @@ test('export SVG reads back as the same paths, named after the edited title; a s
 test('the pen continues a selected first knot, and Shift starts a new subpath in the same path', async () => {
   const ep = await openEditor(h);
   const { page } = ep;
-  await openSVG(page, 'line.svg', '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 100 100 L 200 100 L 300 150"/></svg>');
+  await openSVG(
+    page,
+    'line.svg',
+    '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 100 100 L 200 100 L 300 150"/></svg>',
+  );
   await expect.poll(() => data(page, 'total-knots')).toBe('3');
   // (The view frames the line: every click below is on the canvas, away from the knots.)
   // Select the first knot, take the pen, click: the subpath continues from that end (reversed, the same curve).
