@@ -176,11 +176,23 @@ test('an autosave of the previous format (app version 1, chunked meta strings) i
 test('a saved document that cannot be opened is kept aside before the next autosave replaces it', async () => {
   const bad = '{"format":"hermite","version":9,"splines":[]}';
   const { context, page } = await withSaved(bad);
-  await expect.poll(() => page.textContent('#status')).toContain('The saved document could not be opened');
+  await expect.poll(() => page.textContent('#notices')).toContain('kept, untouched, as a backup');
   await edit(page);
   await waitSaved(page);
   expect(JSON.parse((await storedText(page, 'autosave'))!).meta.app).toBe('hermite-editor');
-  expect(await storedText(page, 'unopened')).toBe(bad);
+  const keys = await page.evaluate(
+    () =>
+      new Promise<string[]>((resolve) => {
+        const open = indexedDB.open('hermite-editor', 1);
+        open.onsuccess = () => {
+          const r = open.result.transaction('documents').objectStore('documents').getAllKeys();
+          r.onsuccess = () => resolve(r.result.map(String));
+        };
+      }),
+  );
+  const backup = keys.find((k) => k.startsWith('backup:'));
+  expect(backup).toBeDefined();
+  expect(await storedText(page, backup!)).toBe(bad);
   await context.close();
 });
 

@@ -9,12 +9,13 @@ import type { EditorContext } from './interact/context.ts';
 import { installKeyboard } from './interact/keyboard.ts';
 import { PointerController } from './interact/pointer.ts';
 import { built } from './model/build.ts';
-import { selectionToString, serialize, sessionFromJSON, toJSONDocument } from './model/document.ts';
+import { selectionToString, toJSONDocument } from './model/document.ts';
 import { exampleSession } from './model/example.ts';
 import { currentCurve } from './model/io.ts';
-import { keepUnopened, loadSaved, type SaveTarget, save, saveNow } from './model/storage.ts';
+import { restoreSession } from './model/restore.ts';
 import { type Change, Store } from './model/store.ts';
 import type { Session, Tool } from './model/types.ts';
+import { Autosave } from './panels/autosave.ts';
 import { SweepDock } from './panels/dock3d.ts';
 import { $, setText } from './panels/dom.ts';
 import { GraphView } from './panels/graph.ts';
@@ -26,8 +27,6 @@ import { Renderer } from './view/renderer.ts';
 import { emptyTransient } from './view/targets.ts';
 import { screenPoint, screenToWorld, worldXYToScreen } from './view/viewport.ts';
 
-/** Autosave this long after the last change, milliseconds. */
-const AUTOSAVE_DELAY = 300;
 /** Status announcements of slider and drag steps wait this long for the gesture to settle. */
 const ANNOUNCE_DELAY = 250;
 
@@ -37,18 +36,9 @@ async function start(): Promise<void> {
   const status = $('#status', HTMLOutputElement);
   const savedBadge = $('#saved', HTMLElement);
 
-  let initial: Session = exampleSession();
-  let restoreNote = '';
-  const text = await loadSaved();
-  if (text) {
-    try {
-      initial = sessionFromJSON(text, initial);
-      restoreNote = 'Restored your last session.';
-    } catch (e) {
-      await keepUnopened(text); // before any autosave replaces the only copy
-      restoreNote = `The saved document could not be opened (${e instanceof Error ? e.message : String(e)}); showing the example.`;
-    }
-  }
+  const restored = await restoreSession(exampleSession);
+  const initial: Session = restored.session;
+  const restoreNote = restored.record ? 'Restored your last session.' : '';
   const store = new Store(initial);
   const transient = emptyTransient();
   let lastAnnounce = 0;
@@ -93,34 +83,10 @@ async function start(): Promise<void> {
   dock.onToggle = () => store.setDock3d(dock.isOpen);
 
   // ---- Autosave.
-  let savedRevision = -1;
-  let storage: SaveTarget = 'none';
-  let timer = 0;
-  const flushSave = async () => {
-    timer = 0;
-    if (pointer.dragging || graph.dragging) {
-      scheduleSave(); // after the gesture: serializing a long spline costs milliseconds
-      return;
-    }
-    const revision = store.revision;
-    storage = await save(serialize(store.session));
-    savedRevision = revision;
-    root.dataset.saved = String(savedRevision);
-    root.dataset.storage = storage;
-    if (store.revision === savedRevision) setText(savedBadge, storage === 'none' ? 'Not saved' : 'Saved');
-  };
-  const scheduleSave = () => {
-    setText(savedBadge, 'Saving…');
-    if (timer) clearTimeout(timer);
-    timer = window.setTimeout(() => void flushSave(), AUTOSAVE_DELAY);
-  };
-  const saveSync = () => {
-    if (store.revision !== savedRevision && saveNow(serialize(store.session))) savedRevision = store.revision;
-  };
-  window.addEventListener('pagehide', saveSync);
-  document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState === 'hidden') saveSync();
-  });
+  const autosave = new Autosave(
+    { store, root, badge: savedBadge, busy: () => pointer.dragging || graph.dragging, announce },
+    restored,
+  );
 
   // ---- Mirrors: panels, data-* attributes.
   const mirror = () => {
@@ -163,7 +129,6 @@ async function start(): Promise<void> {
       dock.update();
       graph.update();
       mirror();
-      if (change !== 'mode' || label !== null) scheduleSave();
       if (label && change === 'content') {
         const at = performance.now();
         pendingLabel = { text: label, at };
@@ -177,16 +142,24 @@ async function start(): Promise<void> {
   store.subscribe((change, label) => update(change, label));
   renderer.onFrame = () => {
     // A mode without a stored view gets the fitted one, so every saved document carries its view.
-    if (!store.view && renderer.top.width > 0) store.setView(renderer.view);
+    if (!store.view && renderer.top.width > 0) autosave.quietly(() => store.setView(renderer.view));
     update('frame');
   };
 
   installKeyboard(ctx, actions, {
     openFile: () => io.pickFile(),
     saveNow: () => {
-      void flushSave().then(() =>
-        announce(storage === 'none' ? 'Could not save in this browser' : `Saved (${storage})`),
-      );
+      void autosave
+        .flush()
+        .then(() =>
+          announce(
+            autosave.failed
+              ? 'Could not save in this browser'
+              : autosave.target === 'none'
+                ? 'Saved'
+                : `Saved (${autosave.target})`,
+          ),
+        );
     },
     showHelp: () => toolbar.showHelp(),
   });
@@ -211,7 +184,7 @@ async function start(): Promise<void> {
       sceneTimes: renderer.sceneTimes.slice(),
       undoDepth: store.history.depth,
       revision: store.revision,
-      savedRevision,
+      savedRevision: autosave.savedRevision,
     }),
   });
   Object.defineProperty(window, '__hermite', { value: hook, enumerable: false, writable: false, configurable: false });
@@ -223,8 +196,6 @@ async function start(): Promise<void> {
   mirror();
   if (store.dock3d && store.mode === 'spline') void dock.setOpen(true).then(() => toolbar.update());
   announce(restoreNote || 'Drag knots and handles; double-click the curve to add a knot. Press ? for shortcuts.');
-  root.dataset.saved = String(savedRevision);
-  setText(savedBadge, text ? 'Saved' : '');
   root.dataset.ready = 'true';
 }
 

@@ -7,7 +7,8 @@
 /** The number of undo steps kept; older ones are dropped. */
 export const HISTORY_LIMIT = 1000;
 
-interface Step<T> {
+/** One undo step: the state it returns to, and what it did. */
+export interface Step<T> {
   readonly state: T;
   /** What the step did, for "Undo …". */
   readonly label: string;
@@ -84,6 +85,22 @@ export class History<T> {
     this.#future = [];
     this.#present = state;
     this.#presentLabel = '';
+    this.#mergeKey = null;
+  }
+
+  /** The steps that undo returns to, oldest first, and the label of the present (for saving the history). */
+  get steps(): { readonly past: readonly Step<T>[]; readonly presentLabel: string } {
+    return { past: this.#past, presentLabel: this.#presentLabel };
+  }
+
+  /**
+   * Puts back saved undo steps below the present (a reload): the newest {@link HISTORY_LIMIT} of `past` are kept, the
+   * redo list is cleared, and the next push makes a new step.
+   */
+  restore(past: readonly Step<T>[], presentLabel: string): void {
+    this.#past = past.slice(-this.#limit);
+    this.#future = [];
+    this.#presentLabel = presentLabel;
     this.#mergeKey = null;
   }
 

@@ -1,22 +1,46 @@
 /**
- * Autosave: the document text in IndexedDB, with localStorage as the fallback when IndexedDB is missing or fails.
- * Each record carries the time it was written; loading takes the newest of the two stores, so the synchronous
- * localStorage copy written when the page is hidden wins over an IndexedDB write that had no time to finish.
- * A saved document that cannot be opened is kept aside (`keepUnopened`) before anything overwrites it, so no
- * document is lost to a reader that refuses it.
+ * Autosave storage: the document text in IndexedDB, with localStorage as the fallback when IndexedDB is missing or
+ * fails. Each record carries the time it was written, a random id and the id of the tab that wrote it; loading
+ * takes the newest readable record of the two stores, so the synchronous localStorage copy written when the page is
+ * hidden wins over an IndexedDB write that had no time to finish, and a record that cannot be read falls back to the
+ * other store's copy. A record that cannot be read or opened is kept untouched under a backup key of its own
+ * ({@link keepBackup}, once per text) before anything overwrites it; backups are listed by {@link listBackups} for export.
+ * The undo history is kept in IndexedDB beside the document ({@link saveHistory}).
  * @module
  */
 
 const DB_NAME = 'hermite-editor';
 const STORE = 'documents';
 const KEY = 'autosave';
-const LOCAL_KEY = `${DB_NAME}:${KEY}`;
-/** Where a saved document that could not be opened is kept (the same store and prefix). */
-const UNOPENED = 'unopened';
+const HISTORY_KEY = 'history';
+const BACKUP_PREFIX = 'backup:';
+const local = (key: string) => `${DB_NAME}:${key}`;
 
-interface SavedRecord {
+/** One saved document. */
+export interface SavedRecord {
+  /** `Date.now()` when it was written. */
   readonly savedAt: number;
   readonly text: string;
+  /** A random id of this write (absent in records of older editors). */
+  readonly id?: string;
+  /** The id of the tab that wrote it. */
+  readonly tab?: string;
+}
+
+/** A record kept aside: why, and where it came from. */
+export interface BackupRecord extends SavedRecord {
+  readonly key: string;
+  readonly reason: string;
+}
+
+/** What a store holds under the autosave key: a record, nothing, or text that is not a record. */
+export type Slot =
+  | { readonly kind: 'record'; readonly from: 'indexeddb' | 'localstorage'; readonly record: SavedRecord }
+  | { readonly kind: 'unreadable'; readonly from: 'indexeddb' | 'localstorage'; readonly raw: string };
+
+/** The identity of a record, for "is the stored document still the one I loaded?". */
+export function recordId(r: SavedRecord): string {
+  return r.id ?? `t${r.savedAt}`;
 }
 
 function isRecord(v: unknown): v is SavedRecord {
@@ -40,7 +64,7 @@ let dbPromise: Promise<IDBDatabase> | null = null;
 function openDB(): Promise<IDBDatabase> {
   if (!dbPromise) {
     dbPromise = new Promise((resolve, reject) => {
-      if (typeof indexedDB === 'undefined') {
+      if (typeof indexedDB === 'undefined' || !indexedDB) {
         reject(new Error('IndexedDB is not available'));
         return;
       }
@@ -57,16 +81,15 @@ function openDB(): Promise<IDBDatabase> {
   return dbPromise;
 }
 
-async function readIDB(key = KEY): Promise<SavedRecord | null> {
+async function getIDB(key: string): Promise<unknown> {
   const db = await openDB();
-  const value = await request(db.transaction(STORE, 'readonly').objectStore(STORE).get(key));
-  return isRecord(value) ? value : null;
+  return request(db.transaction(STORE, 'readonly').objectStore(STORE).get(key));
 }
 
-async function writeIDB(record: SavedRecord, key = KEY): Promise<void> {
+async function putIDB(value: unknown, key: string): Promise<void> {
   const db = await openDB();
   const tx = db.transaction(STORE, 'readwrite');
-  tx.objectStore(STORE).put(record, key);
+  tx.objectStore(STORE).put(value, key);
   await new Promise<void>((resolve, reject) => {
     tx.oncomplete = () => resolve();
     tx.onerror = () => reject(tx.error ?? new Error('IndexedDB write failed'));
@@ -74,91 +97,209 @@ async function writeIDB(record: SavedRecord, key = KEY): Promise<void> {
   });
 }
 
-function readLocal(key = LOCAL_KEY): SavedRecord | null {
+function writeLocal(value: unknown, key: string): boolean {
   try {
-    const text = localStorage.getItem(key);
-    if (text === null) return null;
-    const v: unknown = JSON.parse(text);
-    return isRecord(v) ? v : null;
-  } catch {
-    return null;
-  }
-}
-
-function writeLocal(record: SavedRecord, key = LOCAL_KEY): boolean {
-  try {
-    localStorage.setItem(key, JSON.stringify(record));
+    localStorage.setItem(local(key), JSON.stringify(value));
     return true;
   } catch {
     return false;
   }
 }
 
+function rawLocal(key: string): string | null {
+  try {
+    return localStorage.getItem(local(key));
+  } catch {
+    return null;
+  }
+}
+
+/** What the two stores hold under the autosave key, each store at most once, newest record first. */
+export async function readSlots(): Promise<Slot[]> {
+  const slots: Slot[] = [];
+  try {
+    const v = await getIDB(KEY);
+    if (isRecord(v)) slots.push({ kind: 'record', from: 'indexeddb', record: v });
+    else if (v !== undefined && v !== null) slots.push({ kind: 'unreadable', from: 'indexeddb', raw: stringify(v) });
+  } catch {
+    /* no IndexedDB: localStorage only */
+  }
+  const raw = rawLocal(KEY);
+  if (raw !== null) {
+    let v: unknown;
+    try {
+      v = JSON.parse(raw);
+    } catch {
+      v = undefined;
+    }
+    slots.push(
+      isRecord(v)
+        ? { kind: 'record', from: 'localstorage', record: v }
+        : { kind: 'unreadable', from: 'localstorage', raw },
+    );
+  }
+  const at = (s: Slot) => (s.kind === 'record' ? s.record.savedAt : Number.POSITIVE_INFINITY);
+  return slots.sort((a, b) => at(b) - at(a));
+}
+
+function stringify(v: unknown): string {
+  try {
+    return typeof v === 'string' ? v : JSON.stringify(v);
+  } catch {
+    return String(v);
+  }
+}
+
+/** The newest record of the two stores (readable ones only), or null. */
+export async function readHead(): Promise<SavedRecord | null> {
+  for (const s of await readSlots()) if (s.kind === 'record') return s.record;
+  return null;
+}
+
+/** The newest record in localStorage, read synchronously (for `pagehide`). */
+export function readLocalHead(): SavedRecord | null {
+  const raw = rawLocal(KEY);
+  if (raw === null) return null;
+  try {
+    const v: unknown = JSON.parse(raw);
+    return isRecord(v) ? v : null;
+  } catch {
+    return null;
+  }
+}
+
 /** Where the last save went. */
 export type SaveTarget = 'indexeddb' | 'localstorage' | 'none';
 
-/** The newest text of the two stores under `key`, or null. */
-async function load(key: string): Promise<string | null> {
-  let idb: SavedRecord | null = null;
-  try {
-    idb = await readIDB(key);
-  } catch {
-    idb = null;
-  }
-  const local = readLocal(`${DB_NAME}:${key}`);
-  const best = !idb ? local : !local ? idb : local.savedAt > idb.savedAt ? local : idb;
-  return best?.text ?? null;
-}
-
-/** Writes `text` under `key` to IndexedDB, or to localStorage when IndexedDB fails. */
-async function store(text: string, key: string): Promise<SaveTarget> {
-  const record = { savedAt: Date.now(), text };
-  try {
-    await writeIDB(record, key);
-    return 'indexeddb';
-  } catch {
-    return writeLocal(record, `${DB_NAME}:${key}`) ? 'localstorage' : 'none';
-  }
-}
-
-/** The newest saved document text, or null when nothing was saved. */
-export function loadSaved(): Promise<string | null> {
-  return load(KEY);
+/** A new record of `text` written by tab `tab`. */
+export function newRecord(text: string, tab: string): SavedRecord {
+  return { savedAt: Date.now(), text, id: Math.random().toString(36).slice(2, 12), tab };
 }
 
 /** Saves to IndexedDB, or to localStorage when IndexedDB fails. */
-export function save(text: string): Promise<SaveTarget> {
-  return store(text, KEY);
+export async function save(record: SavedRecord): Promise<SaveTarget> {
+  try {
+    await putIDB(record, KEY);
+    return 'indexeddb';
+  } catch {
+    return writeLocal(record, KEY) ? 'localstorage' : 'none';
+  }
 }
 
 /** A synchronous save for `pagehide`, when an asynchronous write may not finish. */
-export function saveNow(text: string): boolean {
-  return writeLocal({ savedAt: Date.now(), text });
+export function saveNow(record: SavedRecord): boolean {
+  return writeLocal(record, KEY);
 }
 
 /**
- * Keeps the text of a saved document that could not be opened under a key of its own, so the next autosave, which
- * replaces the saved document, does not lose it; {@link loadUnopened} reads it back.
+ * Keeps `text` untouched under a backup key of its own (IndexedDB, or localStorage), so no later autosave can
+ * replace it; returns the key, or null when neither store takes it.
  */
-export function keepUnopened(text: string): Promise<SaveTarget> {
-  return store(text, UNOPENED);
+export async function keepBackup(text: string, reason: string, savedAt = Date.now()): Promise<string | null> {
+  const same = (await listBackups()).find((b) => b.text === text);
+  if (same) return same.key; // kept already (a record that failed again on reload)
+  const key = `${BACKUP_PREFIX}${Date.now()}-${Math.random().toString(36).slice(2, 8)}`;
+  const value = { savedAt, text, reason };
+  try {
+    await putIDB(value, key);
+    return key;
+  } catch {
+    return writeLocal(value, key) ? key : null;
+  }
 }
 
-/** The newest text kept by {@link keepUnopened}, or null. */
-export function loadUnopened(): Promise<string | null> {
-  return load(UNOPENED);
+/** Every backup of both stores, newest first. */
+export async function listBackups(): Promise<BackupRecord[]> {
+  const out: BackupRecord[] = [];
+  const add = (key: string, v: unknown) => {
+    if (isRecord(v)) out.push({ ...v, key, reason: String((v as { reason?: unknown }).reason ?? '') });
+  };
+  try {
+    const db = await openDB();
+    const range = IDBKeyRange.bound(BACKUP_PREFIX, `${BACKUP_PREFIX}\uffff`);
+    const store = db.transaction(STORE, 'readonly').objectStore(STORE);
+    const [keys, values] = await Promise.all([request(store.getAllKeys(range)), request(store.getAll(range))]);
+    keys.forEach((k, i) => {
+      add(String(k), values[i]);
+    });
+  } catch {
+    /* no IndexedDB */
+  }
+  try {
+    for (let i = 0; i < localStorage.length; i++) {
+      const k = localStorage.key(i);
+      if (!k?.startsWith(local(BACKUP_PREFIX))) continue;
+      try {
+        add(k.slice(local('').length), JSON.parse(localStorage.getItem(k) ?? ''));
+      } catch {
+        /* a broken backup entry is skipped, not removed */
+      }
+    }
+  } catch {
+    /* storage disabled */
+  }
+  return out.sort((a, b) => b.key.localeCompare(a.key));
 }
 
-/** Forgets both copies (the New command does not call this; it is for tests and "Reset"). */
+/** The undo history as saved: each step's document text and label, for the document record `recordId`. */
+export interface SavedHistory {
+  readonly recordId: string;
+  readonly tab: string;
+  readonly past: readonly { readonly text: string; readonly label: string }[];
+  readonly presentLabel: string;
+  /** The text of the present when the history was written (a later pagehide save may be newer). */
+  readonly presentText?: string;
+}
+
+/** Writes the undo history to IndexedDB (never to localStorage: it may be megabytes). */
+export async function saveHistory(history: SavedHistory): Promise<boolean> {
+  try {
+    await putIDB(history, HISTORY_KEY);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/** The saved undo history, or null. */
+export async function loadHistory(): Promise<SavedHistory | null> {
+  try {
+    const v = (await getIDB(HISTORY_KEY)) as SavedHistory | undefined;
+    return v && typeof v.recordId === 'string' && Array.isArray(v.past) ? v : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Takes the autosave record out of one store (after it was kept as a backup). */
+export async function removeAutosave(from: 'indexeddb' | 'localstorage'): Promise<void> {
+  if (from === 'localstorage') {
+    try {
+      localStorage.removeItem(local(KEY));
+    } catch {
+      /* storage disabled */
+    }
+    return;
+  }
+  try {
+    const db = await openDB();
+    await request(db.transaction(STORE, 'readwrite').objectStore(STORE).delete(KEY));
+  } catch {
+    /* nothing to remove */
+  }
+}
+
+/** Forgets the autosave and the history of both stores (backups stay; for tests and "Reset"). */
 export async function clearSaved(): Promise<void> {
   try {
-    localStorage.removeItem(LOCAL_KEY);
+    localStorage.removeItem(local(KEY));
   } catch {
     /* storage may be disabled */
   }
   try {
     const db = await openDB();
-    await request(db.transaction(STORE, 'readwrite').objectStore(STORE).delete(KEY));
+    const store = db.transaction(STORE, 'readwrite').objectStore(STORE);
+    await Promise.all([request(store.delete(KEY)), request(store.delete(HISTORY_KEY))]);
   } catch {
     /* nothing to clear */
   }

@@ -4,7 +4,7 @@
  * @module
  */
 import type { Edit } from './commands.ts';
-import { History } from './history.ts';
+import { History, type Step } from './history.ts';
 import type { Content, GraphWindow, Mode, Overlays, Selection, Session, ViewModel } from './types.ts';
 
 /** What a change touched, so listeners redraw only what depends on it. */
@@ -88,6 +88,17 @@ export class Store {
 
   get history(): Pick<History<Content>, 'canUndo' | 'canRedo' | 'undoLabel' | 'redoLabel' | 'depth'> {
     return this.#history;
+  }
+
+  /** The undo steps below the present, oldest first, and the present's label (for saving the history). */
+  get undoSteps(): { readonly past: readonly Step<Content>[]; readonly presentLabel: string } {
+    return this.#history.steps;
+  }
+
+  /** Puts back undo steps saved by an earlier page (a reload); not a change of the document. */
+  restoreUndo(past: readonly Step<Content>[], presentLabel: string): void {
+    this.#history.restore(past, presentLabel);
+    this.#emit('selection');
   }
 
   subscribe(listener: Listener): () => void {
