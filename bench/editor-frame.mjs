@@ -4,8 +4,10 @@
 // Builds the app, serves it on 127.0.0.1 (a free port), opens it in Debian's Chromium, imports a 2,000-knot document
 // through the app's own file input (every knot auto, Catmull–Rom with α = ½, so each move re-interpolates), frames
 // it all (the worst case for drawing: every segment and knot on screen), and drags the middle knot one step per
-// animation frame. In the page it measures, per frame, the pointermove handler (command, history, derived spline)
-// plus the scene draw (the app records each scene's draw time). It does the same with every overlay on.
+// animation frame. It measures the full frame time a user sees, the interval between requestAnimationFrame callbacks
+// (script, style, layout, canvas rasterization and compositing), and, per frame, the script time: the pointermove
+// handler (command, history, derived spline) plus the scene draw (the app records each scene's draw time). Cases:
+// default overlays, undo/redo of the drag, ten wheel-zoom steps, every overlay, every overlay with the 3D dock open.
 //
 //   node bench/editor-frame.mjs [--knots 2000] [--frames 120] [--check]   (--check exits 1 if p95 ≥ 16 ms)
 import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
@@ -74,6 +76,38 @@ const stats = (xs) => {
 };
 const ms = (x) => `${x.toFixed(2)} ms`;
 
+/** Starts a requestAnimationFrame loop in the page that records every callback's timestamp. */
+async function startFrames(page) {
+  await page.evaluate(() => {
+    const f = { times: [], on: true };
+    window.__frames = f;
+    const tick = (t) => {
+      f.times.push(t);
+      if (f.on) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+}
+
+/** Stops the loop; returns the intervals between consecutive frames, milliseconds (rasterization included). */
+async function stopFrames(page) {
+  const times = await page.evaluate(() => {
+    window.__frames.on = false;
+    return window.__frames.times;
+  });
+  return times.slice(1).map((t, i) => t - times[i]);
+}
+
+const nextFrame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+
+function report(label, rows) {
+  console.log(`\n${label}`);
+  for (const [name, st, extra = ''] of rows)
+    console.log(
+      `  ${name.padEnd(22)}median ${ms(st.median)}  p95 ${ms(st.p95)}  max ${ms(st.max)}  (n = ${st.n})${extra}`,
+    );
+}
+
 async function measure(page, label) {
   // Instrument the pointermove handler: from a capturing listener on window to one on the canvas added after the app's.
   await page.evaluate(() => {
@@ -95,11 +129,13 @@ async function measure(page, label) {
   const before = (await page.evaluate(() => window.__hermite.stats())).sceneTimes.length;
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
+  await startFrames(page);
   for (let i = 1; i <= FRAMES; i++) {
     const a = (i / FRAMES) * 2 * Math.PI;
     await page.mouse.move(at.x + 120 * Math.sin(a), at.y - 80 * (1 - Math.cos(a)));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+    await nextFrame(page);
   }
+  const frames = await stopFrames(page);
   await page.mouse.up();
   const m = await page.evaluate(() => ({ moves: window.__bench.moves }));
   const scene = (await page.evaluate(() => window.__hermite.stats())).sceneTimes.slice(before).slice(-FRAMES);
@@ -115,18 +151,68 @@ async function measure(page, label) {
     throw new Error(`the knot did not follow the drag: ${moved} vs ${end.x},${end.y}`);
   }
   const over = work.filter((w) => w >= BUDGET).length;
-  const result = { label, handler: stats(m.moves), scene: stats(scene), work: stats(work), over, undoDepth };
-  console.log(`\n${label}`);
-  console.log(
-    `  pointermove handler   median ${ms(result.handler.median)}  p95 ${ms(result.handler.p95)}  max ${ms(result.handler.max)}`,
-  );
-  console.log(
-    `  scene draw            median ${ms(result.scene.median)}  p95 ${ms(result.scene.p95)}  max ${ms(result.scene.max)}`,
-  );
-  console.log(
-    `  work per frame        median ${ms(result.work.median)}  p95 ${ms(result.work.p95)}  max ${ms(result.work.max)}  (n = ${n})`,
-  );
-  console.log(`  frames over ${BUDGET} ms    ${over} of ${n}; undo steps after the drags: ${undoDepth}`);
+  const result = {
+    label,
+    frame: stats(frames),
+    handler: stats(m.moves),
+    scene: stats(scene),
+    work: stats(work),
+    over,
+    undoDepth,
+  };
+  report(label, [
+    ['full frame (rAF→rAF)', result.frame],
+    ['pointermove handler', result.handler],
+    ['scene draw', result.scene],
+    ['script per frame', result.work, `; ${over} over ${BUDGET} ms`],
+  ]);
+  return result;
+}
+
+/** Ten wheel-zoom steps at the canvas centre, each followed by a frame; the whole time and each frame. */
+async function measureZoom(page) {
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const totals = [];
+  let frames = [];
+  for (const dir of [-1, 1, -1, 1]) {
+    await startFrames(page);
+    const t0 = await page.evaluate(() => performance.now());
+    for (let i = 0; i < 10; i++) {
+      await page.mouse.wheel(0, dir * 100);
+      await nextFrame(page);
+    }
+    await nextFrame(page);
+    totals.push((await page.evaluate(() => performance.now())) - t0);
+    frames = frames.concat(await stopFrames(page));
+  }
+  const result = { label: 'zoom', frame: stats(frames), tenSteps: stats(totals) };
+  report('ten wheel-zoom steps (4 runs)', [
+    ['full frame (rAF→rAF)', result.frame],
+    ['ten steps in all', result.tenSteps],
+  ]);
+  return result;
+}
+
+/** Undo and redo of a drag: from the key press to the frame after the one that shows it. */
+async function measureUndo(page) {
+  await page.locator('#view').focus();
+  const times = [];
+  let frames = [];
+  for (let i = 0; i < 10; i++) {
+    await startFrames(page);
+    const t0 = await page.evaluate(() => performance.now());
+    await page.keyboard.press(i % 2 ? 'Control+Shift+Z' : 'Control+Z');
+    await nextFrame(page);
+    await nextFrame(page);
+    times.push((await page.evaluate(() => performance.now())) - t0);
+    frames = frames.concat(await stopFrames(page));
+  }
+  const result = { label: 'undo', frame: stats(frames), keyToFrame: stats(times) };
+  report('undo / redo of a drag (10 presses)', [
+    ['full frame (rAF→rAF)', result.frame],
+    ['key press to frame', result.keyToFrame],
+  ]);
   return result;
 }
 
@@ -169,21 +255,39 @@ try {
     `Chromium ${browser.version()}, ${KNOTS} knots (${(text.length / 1024).toFixed(0)} KiB) imported in ${Date.now() - t0} ms; ${FRAMES} drag frames at 1280×800`,
   );
   const results = [await measure(page, 'default overlays (control polygon, continuity, grid)')];
+  const undo = await measureUndo(page);
+  const zoom = await measureZoom(page);
+  await page.keyboard.press('f');
   for (const key of ['comb', 'ticks', 'dots']) await page.check(`input[data-overlay="${key}"]`);
   results.push(await measure(page, 'every overlay (+ curvature comb, arc-length ticks, speed dots)'));
+  await page.click('#view-3d');
+  await page.waitForSelector('#dock-3d[data-open="true"]');
+  await nextFrame(page);
+  results.push(await measure(page, 'every overlay and the 3D dock open'));
   if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
   const p95 = results[0].work.p95;
   console.log(
-    `\nResult: dragging a knot of a ${KNOTS}-knot spline costs ${ms(results[0].work.median)} per frame (p95 ${ms(p95)}); budget ${BUDGET} ms.`,
+    `\nResult: dragging a knot of a ${KNOTS}-knot spline: full frames ${ms(results[0].frame.median)} median, ${ms(results[0].frame.p95)} p95 (default overlays); ${ms(results[1].frame.p95)} p95 (every overlay); ${ms(results[2].frame.p95)} p95 (3D dock). Script ${ms(results[0].work.median)} per frame (p95 ${ms(p95)}).`,
   );
   failed = args.includes('--check') && !(p95 < BUDGET);
   // For bench/run.mjs (row W7): the default-overlay figures, in milliseconds.
   const artifacts = fileURLToPath(new URL('../artifacts/', import.meta.url));
   await mkdir(artifacts, { recursive: true });
-  const [main, all] = results;
+  const [main, all, dock] = results;
+  const frameOf = (r) => ({ medianMs: r.frame.median, p95Ms: r.frame.p95, maxMs: r.frame.max });
   const summary = { knots: KNOTS, frames: FRAMES, medianMs: main.work.median, p95Ms: p95, maxMs: main.work.max };
+  const full = {
+    defaultOverlays: frameOf(main),
+    everyOverlay: frameOf(all),
+    dock3d: frameOf(dock),
+    zoom: { ...frameOf(zoom), tenStepsMedianMs: zoom.tenSteps.median },
+    undo: { ...frameOf(undo), keyToFrameMedianMs: undo.keyToFrame.median, keyToFrameP95Ms: undo.keyToFrame.p95 },
+  };
   const everyOverlay = { medianMs: all.work.median, p95Ms: all.work.p95 };
-  await writeFile(join(artifacts, 'editor-frame.json'), `${JSON.stringify({ ...summary, everyOverlay }, null, 2)}\n`);
+  await writeFile(
+    join(artifacts, 'editor-frame.json'),
+    `${JSON.stringify({ ...summary, everyOverlay, fullFrames: full }, null, 2)}\n`,
+  );
 } finally {
   await browser?.close();
   await server?.close();
