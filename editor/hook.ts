@@ -15,7 +15,14 @@ export interface HermiteHook {
   /** The world point under a client position. */
   clientToWorld(x: number, y: number): { x: number; y: number };
   /** Milliseconds spent drawing each recent scene, and the number of undo steps. */
-  stats(): { sceneTimes: number[]; undoDepth: number; revision: number; savedRevision: number };
+  stats(): {
+    sceneTimes: number[];
+    undoDepth: number;
+    revision: number;
+    savedRevision: number;
+    /** Frames drawn over the static layer of a drag (editor/view/scene-cache.ts). */
+    cachedFrames: number;
+  };
 }
 
 declare global {

@@ -185,6 +185,7 @@ async function start(): Promise<void> {
       undoDepth: store.history.depth,
       revision: store.revision,
       savedRevision: autosave.savedRevision,
+      cachedFrames: renderer.cachedFrames,
     }),
   });
   Object.defineProperty(window, '__hermite', { value: hook, enumerable: false, writable: false, configurable: false });

@@ -9,12 +9,19 @@ import { built } from '../model/build.ts';
 import { $, download } from './dom.ts';
 import type { SweepPanel } from './sweep3d/index.ts';
 
+/** The least time between two rebuilds of the sweep, milliseconds. */
+const REBUILD_INTERVAL = 250;
+
 export class SweepDock {
   readonly #ctx: EditorContext;
   readonly #host = $('#dock-3d', HTMLElement);
   #panel: SweepPanel | null = null;
   #loading: Promise<SweepPanel> | null = null;
   #open = false;
+  /** The spline model last sent to the panel, when it was sent, and the timer of a deferred update. */
+  #sent: unknown = null;
+  #last = Number.NEGATIVE_INFINITY;
+  #timer = 0;
   /** Called after the dock opens or closes (the canvas changes size). */
   onToggle?: () => void;
 
@@ -50,24 +57,51 @@ export class SweepDock {
       this.#ctx.announce(`Could not load the 3D view: ${e instanceof Error ? e.message : String(e)}`);
       return;
     }
-    this.update();
+    if (this.#ctx.store.mode === 'spline') this.#send();
   }
 
   toggle(): Promise<void> {
     return this.setOpen(!this.#open);
   }
 
-  /** Sends the current spline and knot heights to the panel; nothing while closed or in Segment mode. */
+  /**
+   * Sends the current spline and knot heights to the panel; nothing while closed or in Segment mode. Rebuilding the
+   * sweep of a long spline takes far longer than a frame, so it runs at a bounded rate (at most once per
+   * {@link REBUILD_INTERVAL}) and waits for the end of a drag: the 2D canvas stays fluid while the 3D view follows.
+   */
   update(): void {
+    const { store } = this.#ctx;
+    if (!this.#panel || !this.#open || store.mode !== 'spline') return;
+    if (this.#sent === store.content.doc.spline) return;
+    const wait = this.#last + REBUILD_INTERVAL - performance.now();
+    if (this.#ctx.dragging || wait > 0) {
+      if (!this.#timer)
+        this.#timer = window.setTimeout(
+          () => {
+            this.#timer = 0;
+            this.update();
+          },
+          Math.max(wait, REBUILD_INTERVAL / 2),
+        );
+      return;
+    }
+    this.#send();
+  }
+
+  #send(): void {
     const panel = this.#panel;
     const { store } = this.#ctx;
-    if (!panel || !this.#open || store.mode !== 'spline') return;
+    if (!panel) return;
     const model = store.content.doc.spline;
+    this.#sent = model;
+    if (this.#timer) clearTimeout(this.#timer);
+    this.#timer = 0;
     const spline = built(model).spline;
     if (!spline) return;
     const heights = model.knots.map((k) => k.z);
     panel.update({ path2d: spline, heights });
     this.#host.dataset.heights = heights.join(',');
+    this.#last = performance.now(); // the interval runs from the end of a rebuild
   }
 
   /** Downloads the swept mesh as OBJ or GLB, opening the dock first if needed. */
@@ -83,6 +117,7 @@ export class SweepDock {
     await this.setOpen(true);
     const panel = this.#panel;
     if (!panel) return;
+    if (this.#sent !== this.#ctx.store.content.doc.spline) this.#send(); // a rebuild was still deferred
     try {
       if (format === 'obj') download(`${title}.obj`, new Blob([panel.exportOBJ()], { type: 'model/obj' }));
       else

@@ -10,6 +10,7 @@
 import { HermiteSegment, type HermiteSpline } from 'hermite';
 import type { Curve } from '../model/build.ts';
 import { beziers } from './beziers.ts';
+import { splinePath } from './decimate.ts';
 import { haloText } from './glyphs.ts';
 import type { Palette } from './palette.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
@@ -34,6 +35,22 @@ export function strokeCurve(
   ctx.setLineDash(dash);
   ctx.stroke();
   ctx.restore();
+}
+
+/** Strokes a spline's visible segments as one decimated path (`./decimate.ts`: within ½ CSS pixel of the curve). */
+export function strokeSpline(
+  ctx: CanvasRenderingContext2D,
+  view: Viewport,
+  spline: HermiteSpline,
+  segments: readonly number[],
+  color: string,
+  width: number,
+): void {
+  ctx.beginPath();
+  splinePath(ctx, view, spline, segments);
+  ctx.lineWidth = width;
+  ctx.strokeStyle = color;
+  ctx.stroke();
 }
 
 /** Segment indexes whose control hull meets the view (with a margin in CSS pixels). */

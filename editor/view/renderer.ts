@@ -14,6 +14,7 @@ import { handleTip } from './handles.ts';
 import { Layer, observeSize } from './layer.ts';
 import { drawDots } from './overlays.ts';
 import { type Palette, readPalette } from './palette.ts';
+import { SceneCache } from './scene-cache.ts';
 import { drawSegmentScene, segmentControls } from './scene-segment.ts';
 import { drawSplineScene } from './scene-spline.ts';
 import type { Transient } from './targets.ts';
@@ -43,6 +44,7 @@ export class Renderer {
   #sceneDirty = true;
   #topDirty = true;
   #frame = 0;
+  readonly #cache = new SceneCache();
   /** The fitted view of each mode while none is stored (reset on resize and load). */
   #fallback: { mode: string; view: ViewModel } | null = null;
   /** Milliseconds spent drawing each scene (most recent last). */
@@ -65,6 +67,7 @@ export class Renderer {
     });
     matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
       this.#palette = readPalette(scene);
+      this.#cache.reset();
       this.invalidate();
     });
   }
@@ -87,6 +90,11 @@ export class Renderer {
     const mode = this.#store.mode;
     if (this.#fallback?.mode !== mode) this.#fallback = { mode, view: this.fit() };
     return this.#fallback.view;
+  }
+
+  /** Frames drawn over the static layer of a drag (`./scene-cache.ts`). */
+  get cachedFrames(): number {
+    return this.#cache.cachedFrames;
   }
 
   /** Forgets the fitted fallback (after a load). */
@@ -133,7 +141,7 @@ export class Renderer {
     if (this.top.width <= 0 || this.top.height <= 0) return;
     if (this.#sceneDirty) {
       const t0 = performance.now();
-      this.#drawScene(this.scene, this.viewport);
+      this.#drawLiveScene();
       this.sceneTimes.push(performance.now() - t0);
       if (this.sceneTimes.length > STATS_SIZE) this.sceneTimes.shift();
       this.#sceneDirty = false;
@@ -151,6 +159,26 @@ export class Renderer {
     const session = this.#store.session;
     if (session.mode === 'segment') drawSegmentScene(ctx, layer.ratio, view, session, this.#palette);
     else drawSplineScene(ctx, layer.ratio, view, session, this.#palette);
+  }
+
+  /** The on-screen scene: a spline scene goes through the static-layer cache (`./scene-cache.ts`). */
+  #drawLiveScene(): void {
+    const session = this.#store.session;
+    if (session.mode === 'segment') {
+      this.#drawScene(this.scene, this.viewport);
+      return;
+    }
+    const view = this.viewport;
+    const pal = this.#palette;
+    const ratio = this.scene.ratio;
+    this.#cache.draw(
+      this.scene,
+      pal.background,
+      view,
+      session,
+      built(session.content.doc.spline).spline,
+      (ctx, range) => drawSplineScene(ctx, ratio, view, session, pal, range),
+    );
   }
 
   /** Draws the scene into another canvas (PNG export), without hover or selection. */

@@ -9,8 +9,9 @@ import type { Session } from '../model/types.ts';
 import { handle, KNOT_RADIUS, knotPath, pill, TIP_RADIUS } from './glyphs.ts';
 import { drawGrid } from './grid.ts';
 import { handleTip, isVisible, visibleHandles } from './handles.ts';
-import { drawComb, drawPolygon, drawTicks, strokeCurve, visibleSegments } from './overlays.ts';
+import { drawComb, drawPolygon, drawTicks, strokeSpline, visibleSegments } from './overlays.ts';
 import type { Palette } from './palette.ts';
+import type { SceneRange } from './scene-cache.ts';
 import { type Viewport, worldXYToScreen } from './viewport.ts';
 
 /** Knot names are drawn for at most this many visible knots; continuity chips for at most {@link MAX_CHIPS}. */
@@ -18,6 +19,11 @@ const MAX_NAMES = 60;
 const MAX_CHIPS = 400;
 /** Above this many visible knots, knots are drawn as small squares and handles without tips. */
 const DENSE_KNOTS = 600;
+/**
+ * Dense knots hide handles shorter than this in x and y, CSS pixels: such a line (1.5 px wide) lies inside its knot's
+ * opaque 6.25 px square, drawn over it.
+ */
+const HIDDEN_HANDLE = 2.3;
 
 export function classColor(c: Continuity, pal: Palette): string {
   return c === 'C2' ? pal.c2 : c === 'C1' ? pal.c1 : c === 'G1' ? pal.g1 : pal.g0;
@@ -33,20 +39,25 @@ export function drawSplineScene(
   view: Viewport,
   session: Session,
   pal: Palette,
+  range: SceneRange = {},
 ): void {
   const { doc, selection } = session.content;
   const model = doc.spline;
   const b = built(model);
   const spline = b.spline;
   const ov = session.overlays;
-  if (ov.grid) drawGrid(ctx, ratio, view, pal);
-  const segments = spline ? visibleSegments(spline, view) : [];
+  if (ov.grid && !range.only) drawGrid(ctx, ratio, view, pal);
+  // A static layer leaves out a run of segments and their knots; the frame draws only that run over it.
+  const run = range.only ?? range.skip;
+  const inRun = (i: number, last: number) => !!run && i >= run[0] && i <= run[1] + last;
+  const keep = (i: number, last: number) => (range.only ? inRun(i, last) : !inRun(i, last));
+  const segments = spline ? visibleSegments(spline, view).filter((i) => keep(i, 0)) : [];
   if (spline) {
     if (ov.polygon) drawPolygon(ctx, view, spline, segments, pal);
-    strokeCurve(ctx, ratio, view, spline, pal.curve, 2.5);
+    strokeSpline(ctx, view, spline, segments, pal.curve, 2.5);
     if (ov.comb) drawComb(ctx, view, spline, segments, pal);
     if (ov.ticks) drawTicks(ctx, view, spline, pal, segments);
-    drawHandles(ctx, view, spline, session, pal, model.knots.length > DENSE_KNOTS);
+    drawHandles(ctx, view, spline, session, pal, model.knots.length > DENSE_KNOTS, (i) => keep(i, 1));
   }
   // Knots, batched by glyph.
   const sel = selection && 'index' in selection ? selection : null;
@@ -62,18 +73,19 @@ export function drawSplineScene(
   // Dense knots are small squares: thousands of arcs cost milliseconds a frame, rects almost nothing.
   const dense = visibleCount > DENSE_KNOTS;
   const r = dense ? 3 : KNOT_RADIUS;
-  ctx.beginPath();
-  for (let i = 0; i < n; i++) {
-    const [x, y] = screen[i]!;
-    if (!knotVisible(view, x, y)) continue;
-    if (dense) ctx.rect(x - 2.5, y - 2.5, 5, 5);
-    else knotPath(ctx, x, y, model.knots[i]!.mode, r);
+  if (dense) drawDenseKnots(ctx, view, screen, pal, (i) => keep(i, 1));
+  else {
+    ctx.beginPath();
+    for (let i = 0; i < n; i++) {
+      const [x, y] = screen[i]!;
+      if (knotVisible(view, x, y)) knotPath(ctx, x, y, model.knots[i]!.mode, r);
+    }
+    ctx.fillStyle = pal.knotFill;
+    ctx.fill();
+    ctx.lineWidth = 2;
+    ctx.strokeStyle = pal.knotStroke;
+    ctx.stroke();
   }
-  ctx.fillStyle = pal.knotFill;
-  ctx.fill();
-  ctx.lineWidth = dense ? 1.25 : 2;
-  ctx.strokeStyle = pal.knotStroke;
-  ctx.stroke();
   // C1 knots are filled.
   if (!dense) {
     ctx.beginPath();
@@ -84,7 +96,7 @@ export function drawSplineScene(
     ctx.fillStyle = pal.knotStroke;
     ctx.fill();
   }
-  if (sel && sel.index < n) {
+  if (sel && sel.index < n && keep(sel.index, 1)) {
     const [x, y] = screen[sel.index]!;
     ctx.beginPath();
     knotPath(ctx, x, y, model.knots[sel.index]!.mode, KNOT_RADIUS + 1);
@@ -99,11 +111,40 @@ export function drawSplineScene(
     ctx.strokeStyle = pal.hover;
     ctx.stroke();
   }
-  if (spline) drawLabels(ctx, view, spline, session, screen, visibleCount, pal);
+  if (spline && !run) drawLabels(ctx, view, spline, session, screen, visibleCount, pal);
   else if (n === 1) {
     const [x, y] = screen[0]!;
     pill(ctx, 'P0', x, y - 20, pal.labelMuted, pal.labelBackground, `600 11px ${pal.font}`);
   }
+}
+
+/**
+ * Dense knots: squares outlined by a second fill (one fill of rects each, far cheaper for Skia than stroking
+ * thousands of rects), at most one per device-pixel cell (a knot on a cell already drawn would cover the same pixels).
+ */
+function drawDenseKnots(
+  ctx: CanvasRenderingContext2D,
+  view: Viewport,
+  screen: [number, number][],
+  pal: Palette,
+  keep: (i: number) => boolean,
+): void {
+  const seen = new Set<number>();
+  const outer = new Path2D();
+  const inner = new Path2D();
+  for (let i = 0; i < screen.length; i++) {
+    const [x, y] = screen[i]!;
+    if (!knotVisible(view, x, y) || !keep(i)) continue;
+    const cell = Math.round(x) * 8192 + Math.round(y);
+    if (seen.has(cell)) continue;
+    seen.add(cell);
+    outer.rect(x - 3.125, y - 3.125, 6.25, 6.25);
+    inner.rect(x - 1.875, y - 1.875, 3.75, 3.75);
+  }
+  ctx.fillStyle = pal.knotStroke;
+  ctx.fill(outer);
+  ctx.fillStyle = pal.knotFill;
+  ctx.fill(inner);
 }
 
 function drawHandles(
@@ -113,6 +154,7 @@ function drawHandles(
   session: Session,
   pal: Palette,
   dense: boolean,
+  keep: (i: number) => boolean = () => true,
 ): void {
   const { selection } = session.content;
   const visible = visibleHandles(spline, selection, session.overlays.polygon);
@@ -126,11 +168,12 @@ function drawHandles(
     spline.knotPoint(i, p);
     const at = worldXYToScreen(view, p[0]!, p[1]!);
     for (const side of ['in', 'out'] as const) {
-      if (!isVisible(visible, i, side)) continue;
+      if (!isVisible(visible, i, side) || !keep(i)) continue;
       const tip = handleTip(spline, i, side);
       if (!tip) continue;
       const t = worldXYToScreen(view, tip[0], tip[1]);
       if (!knotVisible(view, t.x, t.y) && !knotVisible(view, at.x, at.y)) continue;
+      if (dense && Math.abs(t.x - at.x) < HIDDEN_HANDLE && Math.abs(t.y - at.y) < HIDDEN_HANDLE) continue;
       if (selection !== null && 'index' in selection && selection.index === i && selection.kind === side) {
         selected = [at.x, at.y, t.x, t.y, side];
         continue;
