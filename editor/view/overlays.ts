@@ -99,6 +99,11 @@ export function drawPolygon(
 /** Teeth per segment of the curvature comb: about one per {@link COMB_PITCH} CSS pixels of the control hull, 1 to 16. */
 const COMB_TEETH = 16;
 const COMB_PITCH = 5;
+/**
+ * The most teeth a frame draws (one per 400 px² of a 1280 × 800 view); the comb's translucent
+ * envelope through 2·10⁴ tips of a 2,000-knot spline took hundreds of milliseconds to rasterize.
+ */
+const COMB_MAX_TEETH = 2500;
 /** Length of the longest tooth (the 95th percentile, so a cusp does not flatten the rest), CSS pixels. */
 const COMB_LENGTH = 56;
 
@@ -147,12 +152,12 @@ function combRoom(most: number): void {
 }
 
 /** Teeth of one segment, from the length of its control hull (Bézier controls at `b[o…o+7]`) on screen. */
-function teethOf(b: Float64Array, o: number, scale: number): number {
+function teethOf(b: Float64Array, o: number, scale: number, pitch = COMB_PITCH): number {
   const hull =
     Math.hypot(b[o + 2]! - b[o]!, b[o + 3]! - b[o + 1]!) +
     Math.hypot(b[o + 4]! - b[o + 2]!, b[o + 5]! - b[o + 3]!) +
     Math.hypot(b[o + 6]! - b[o + 4]!, b[o + 7]! - b[o + 5]!);
-  return Math.max(1, Math.min(COMB_TEETH, Math.round((hull * scale) / COMB_PITCH)));
+  return Math.max(1, Math.min(COMB_TEETH, Math.round((hull * scale) / pitch)));
 }
 
 /**
@@ -172,10 +177,15 @@ export function drawComb(
   const knots = spline.knots;
   const b = beziers(spline);
   combRoom((COMB_TEETH + 1) * segments.length);
+  // Decimation: at most COMB_MAX_TEETH teeth a frame. A long wiggly spline framed whole has far more hull than the
+  // view has room for teeth; its pitch then grows by the same factor for every segment.
+  let wanted = 0;
+  for (const i of segments) wanted += teethOf(b, 8 * i, view.scale);
+  const pitch = wanted > COMB_MAX_TEETH ? (COMB_PITCH * wanted) / COMB_MAX_TEETH : COMB_PITCH;
   let m = 0;
   for (let k = 0; k < segments.length; k++) {
     const i = segments[k]!;
-    const count = teethOf(b, 8 * i, view.scale);
+    const count = teethOf(b, 8 * i, view.scale, pitch);
     const u0 = knots[i]!;
     const h = knots[i + 1]! - u0;
     for (let j = 0; j < count; j++) combUs[m++] = j === 0 ? u0 : u0 + (j / count) * h;
@@ -380,7 +390,21 @@ export function drawTicks(
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   ctx.fillStyle = pal.ticks;
-  for (const [x, y, text] of labels) ctx.fillText(text, x, y);
+  // Decluttered: a label whose box would overlap one already drawn is left out (cells of TICK_CELL px).
+  const taken = new Set<number>();
+  for (const [x, y, text] of labels) {
+    const half = (6.5 * text.length) / 2 + 2;
+    const cx0 = Math.floor((x - half) / TICK_CELL);
+    const cx1 = Math.floor((x + half) / TICK_CELL);
+    const cy0 = Math.floor((y - 7) / TICK_CELL);
+    const cy1 = Math.floor((y + 7) / TICK_CELL);
+    let free = true;
+    for (let cx = cx0; cx <= cx1 && free; cx++)
+      for (let cy = cy0; cy <= cy1; cy++) if (taken.has(cx * 65536 + cy)) free = false;
+    if (!free) continue;
+    for (let cx = cx0; cx <= cx1; cx++) for (let cy = cy0; cy <= cy1; cy++) taken.add(cx * 65536 + cy);
+    ctx.fillText(text, x, y);
+  }
   const end = curve.pointAtLength(total, p, accuracy); // the end point, exactly (the memoized table's accuracy)
   const e = worldXYToScreen(view, end[0]!, end[1]!);
   haloText(ctx, `s = ${formatLength(total)}`, e.x + 10, e.y - 12, pal.ticks, pal, `600 11px ${pal.font}`, 'left');
@@ -390,6 +414,9 @@ export function formatLength(s: number): string {
   const a = Math.abs(s);
   return a >= 100 ? s.toFixed(0) : a >= 10 ? s.toFixed(1) : s.toPrecision(3);
 }
+
+/** The grid, CSS pixels, on which tick labels are kept apart. */
+const TICK_CELL = 8;
 
 /** One lap of the dots, milliseconds. */
 export const DOT_PERIOD = 6000;

@@ -6,8 +6,9 @@
  * {@link RUN_MARGIN}), and each frame copies that canvas and draws only the run on top. Anything else that changes
  * (view, size, overlays, selection, palette, knot count) or a change outside the run redraws in full.
  *
- * Used only where the scene has no global overlay: no curvature comb or arc-length ticks (their scale and positions
- * depend on the whole curve) and no labels (more than the scene's dense-knot threshold of knots in view).
+ * Used only where the scene draws no labels (more than the scene's dense-knot threshold of knots in view); such a
+ * scene draws the curvature comb and the arc-length ticks, which depend on the whole curve, last and whole in every
+ * frame, over the static layer.
  * @module
  */
 import type { HermiteSpline } from 'hermite';
@@ -145,7 +146,7 @@ export class SceneCache {
   /** What must not change for the static layer to stay valid, or null when the scene does not qualify. */
   #keyOf(layer: Layer, view: Viewport, session: Session, background: string): string | null {
     const ov = session.overlays;
-    if (session.mode !== 'spline' || ov.comb || ov.ticks) return null;
+    if (session.mode !== 'spline') return null;
     const model = session.content.doc.spline;
     if (model.closed) return null;
     let visible = 0;

@@ -52,11 +52,12 @@ export function drawSplineScene(
   const inRun = (i: number, last: number) => !!run && i >= run[0] && i <= run[1] + last;
   const keep = (i: number, last: number) => (range.only ? inRun(i, last) : !inRun(i, last));
   const segments = spline ? visibleSegments(spline, view).filter((i) => keep(i, 0)) : [];
+  const late = model.knots.length > DENSE_KNOTS;
   if (spline) {
     if (ov.polygon) drawPolygon(ctx, view, spline, segments, pal);
     strokeSpline(ctx, view, spline, segments, pal.curve, 2.5);
-    if (ov.comb) drawComb(ctx, view, spline, segments, pal);
-    if (ov.ticks) drawTicks(ctx, view, spline, pal, segments);
+    if (!late && ov.comb) drawComb(ctx, view, spline, segments, pal);
+    if (!late && ov.ticks) drawTicks(ctx, view, spline, pal, segments);
     drawHandles(ctx, view, spline, session, pal, model.knots.length > DENSE_KNOTS, (i) => keep(i, 1));
   }
   // Knots, batched by glyph.
@@ -112,7 +113,13 @@ export function drawSplineScene(
     ctx.stroke();
   }
   if (spline && !run) drawLabels(ctx, view, spline, session, screen, visibleCount, pal);
-  else if (n === 1) {
+  // Long splines draw the comb and ticks last, over the knots: they depend on the whole curve, so a frame over the
+  // static layer of a drag (`./scene-cache.ts`) draws them whole, on top, as a full frame does.
+  if (spline && late && !range.skip) {
+    const all = visibleSegments(spline, view);
+    if (ov.comb) drawComb(ctx, view, spline, all, pal);
+    if (ov.ticks) drawTicks(ctx, view, spline, pal, all);
+  } else if (n === 1) {
     const [x, y] = screen[0]!;
     pill(ctx, 'P0', x, y - 20, pal.labelMuted, pal.labelBackground, `600 11px ${pal.font}`);
   }
