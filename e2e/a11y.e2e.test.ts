@@ -1,0 +1,64 @@
+/**
+ * An accessibility audit with axe-core (a devDependency, injected into the page) in every mode of the editor, with
+ * a knot selected, the 3D dock open and the Export menu open: no serious or critical violation.
+ */
+import { fileURLToPath } from 'node:url';
+import type { Page } from 'playwright-core';
+import { expect, test } from 'vitest';
+import { knotClient, openEditor, useHarness } from './editor.ts';
+
+const h = useHarness();
+const AXE = fileURLToPath(new URL('../node_modules/axe-core/axe.min.js', import.meta.url));
+
+interface Violation {
+  id: string;
+  impact: string | null;
+  help: string;
+  nodes: { target: string[]; failureSummary?: string }[];
+}
+
+/** The serious and critical violations axe-core finds in the page as it is now, one line each. */
+async function audit(page: Page): Promise<string[]> {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
+  const violations = await page.evaluate(
+    async () =>
+      (await (window as unknown as { axe: { run(): Promise<{ violations: Violation[] }> } }).axe.run()).violations,
+  );
+  return violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}) ${n.target.join(' ')}: ${n.failureSummary ?? v.help}`));
+}
+
+test('axe-core finds no serious or critical violation in any mode', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const found: Record<string, string[]> = {};
+  found.spline = await audit(page);
+  const k = await knotClient(page, 3);
+  await page.mouse.click(k.x, k.y);
+  found['spline, knot selected'] = await audit(page);
+  await page.click('#export-button');
+  found['export menu'] = await audit(page);
+  await page.keyboard.press('Escape');
+  await page.click('#view-3d');
+  await page.waitForSelector('#dock-3d[data-loaded="true"]');
+  found['3D dock'] = await audit(page);
+  await page.click('#view-3d');
+  await page.click('#mode-segment');
+  found.segment = await audit(page);
+  // Segment mode's table of control points has no empty header (axe-core's empty-table-header, a minor rule).
+  expect(
+    await page.evaluate(() => [...document.querySelectorAll('th')].filter((th) => !th.textContent?.trim()).length),
+  ).toBe(0);
+  await page.click('#mode-graph');
+  found.graph = await audit(page);
+  expect(found).toEqual({
+    spline: [],
+    'spline, knot selected': [],
+    'export menu': [],
+    '3D dock': [],
+    segment: [],
+    graph: [],
+  });
+  await ep.close();
+});
