@@ -62,3 +62,23 @@ test('axe-core finds no serious or critical violation in any mode', async () => 
   });
   await ep.close();
 });
+
+test('Home on a focused slider moves the slider to its minimum and leaves the view alone', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 3, box.y + box.height / 3);
+  const fitted = await page.textContent('#hud-zoom');
+  await page.mouse.wheel(0, -300); // zoom in, so framing would change the view
+  await expect.poll(() => page.textContent('#hud-zoom')).not.toBe(fitted);
+  const zoom = await page.textContent('#hud-zoom');
+  await page.focus('#alpha');
+  await page.keyboard.press('Home');
+  expect(await page.inputValue('#alpha')).toBe('0');
+  expect(await page.textContent('#hud-zoom')).toBe(zoom);
+  // On the canvas, Home still frames everything.
+  await page.focus('#view');
+  await page.keyboard.press('Home');
+  await expect.poll(() => page.textContent('#hud-zoom')).toBe(fitted);
+  await ep.close();
+});

@@ -119,8 +119,12 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
         if (ctx.tool === 'pen') actions.finishPen();
         else ctx.store.select(null);
         break;
-      case 'f':
       case 'Home':
+        // A focused slider or control keeps Home (and End) for itself: it moves the slider to its minimum.
+        if (!onCanvas) return;
+        actions.frameAll();
+        break;
+      case 'f':
         actions.frameAll();
         break;
       case '+':
