@@ -103,6 +103,11 @@ test('the Export menu downloads the swept mesh as OBJ and GLB, opening the dock'
   expect(glb.suggestedFilename()).toMatch(/\.glb$/);
   const bytes = Buffer.concat(await (await glb.createReadStream()).toArray());
   expect(bytes.subarray(0, 4).toString('latin1')).toBe('glTF');
+  // The dock's own buttons name their files after the document too, both alike.
+  const base = obj.suggestedFilename().replace(/\.obj$/, '');
+  const [obj2] = await Promise.all([page.waitForEvent('download'), page.click('#dock-3d button:text("Export OBJ")')]);
+  const [glb2] = await Promise.all([page.waitForEvent('download'), page.click('#dock-3d button:text("Export GLB")')]);
+  expect([obj2.suggestedFilename(), glb2.suggestedFilename()]).toEqual([`${base}.obj`, `${base}.glb`]);
   expectClean(ep);
   await ep.close();
 });

@@ -7,6 +7,7 @@
 import type { EditorContext } from '../interact/context.ts';
 import { built } from '../model/build.ts';
 import { $, download } from './dom.ts';
+import { slug } from './io.ts';
 import type { SweepPanel } from './sweep3d/index.ts';
 
 /** The least time between two rebuilds of the sweep, milliseconds. */
@@ -36,7 +37,7 @@ export class SweepDock {
   /** Loads the sweep panel once (three.js comes with it). */
   #load(): Promise<SweepPanel> {
     this.#loading ??= import('./sweep3d/index.ts').then(({ createSweepPanel }) => {
-      const panel = createSweepPanel(this.#host);
+      const panel = createSweepPanel(this.#host, { fileName: () => slug(this.#ctx.store.content.doc.title) });
       this.#panel = panel;
       this.#host.dataset.loaded = 'true';
       return panel;

@@ -13,7 +13,8 @@ import { currentCurve, importText, svgFile, typeScriptSnippet } from '../model/i
 import { animationRange, easingTrack, shiftAnimation } from '../model/track.ts';
 import { $, download } from './dom.ts';
 
-function slug(title: string): string {
+/** A file name from a document title. */
+export function slug(title: string): string {
   return (
     title
       .toLowerCase()

@@ -53,6 +53,8 @@ export interface SweepPanelOptions {
   onStatus?(text: string): void;
   /** Force a renderer; default 'auto' (WebGL if available, else Canvas 2D). */
   renderer?: 'auto' | RendererKind;
+  /** The base name of the panel's OBJ and GLB downloads (both alike); default 'sweep'. */
+  fileName?(): string;
 }
 
 const html = <K extends keyof HTMLElementTagNameMap>(
@@ -199,11 +201,14 @@ export function createSweepPanel(host: HTMLElement, options: SweepPanelOptions =
   fitButton.addEventListener('click', () => view.fit());
   viewport.addEventListener('dblclick', () => view.fit());
   objButton.addEventListener('click', () => {
-    if (mesh) download('sweep.obj', new Blob([panel.exportOBJ()], { type: 'model/obj' }));
+    if (mesh) download(`${options.fileName?.() ?? 'sweep'}.obj`, new Blob([panel.exportOBJ()], { type: 'model/obj' }));
   });
   glbButton.addEventListener('click', () => {
     if (mesh)
-      download('sweep.glb', new Blob([panel.exportGLB() as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }));
+      download(
+        `${options.fileName?.() ?? 'sweep'}.glb`,
+        new Blob([panel.exportGLB() as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }),
+      );
   });
   viewport.addEventListener('keydown', (e) => {
     const step = ((e.shiftKey ? 15 : 5) * Math.PI) / 180;
