@@ -82,3 +82,27 @@ test('Home on a focused slider moves the slider to its minimum and leaves the vi
   await expect.poll(() => page.textContent('#hud-zoom')).toBe(fitted);
   await ep.close();
 });
+
+test('the Export menu follows the ARIA menu pattern: arrows, Home, End, Escape', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const focused = () => page.evaluate(() => document.activeElement?.id ?? '');
+  await page.focus('#export-button');
+  await page.keyboard.press('ArrowDown');
+  expect(await page.isVisible('#export-menu')).toBe(true);
+  expect(await focused()).toBe('export-svg');
+  await page.keyboard.press('ArrowDown');
+  expect(await focused()).toBe('export-json');
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowUp');
+  expect(await focused()).toBe('copy-ts'); // wraps to the last
+  await page.keyboard.press('Home');
+  expect(await focused()).toBe('export-svg');
+  await page.keyboard.press('End');
+  expect(await focused()).toBe('copy-ts');
+  await page.keyboard.press('Escape');
+  expect(await page.isVisible('#export-menu')).toBe(false);
+  expect(await focused()).toBe('export-button');
+  expect(await page.getAttribute('#export-button', 'aria-expanded')).toBe('false');
+  await ep.close();
+});

@@ -72,12 +72,40 @@ export class Toolbar {
       el.exportButton.setAttribute('aria-expanded', String(open));
       if (open) el.exportMenu.querySelector('button')?.focus();
     });
+    // The ARIA menu pattern: arrows move between the items (wrapping), Home and End go to the first and last, Tab
+    // and Escape close the menu; only the focused item is in the Tab order.
+    const menuItems = () => [...el.exportMenu.querySelectorAll<HTMLButtonElement>('[role="menuitem"]')];
+    for (const b of menuItems()) b.tabIndex = -1;
+    const focusItem = (i: number) => {
+      const items = menuItems();
+      items[((i % items.length) + items.length) % items.length]?.focus();
+    };
     el.exportMenu.addEventListener('keydown', (e) => {
+      const items = menuItems();
+      const at = items.indexOf(document.activeElement as HTMLButtonElement);
+      const moves: Record<string, () => void> = {
+        ArrowDown: () => focusItem(at + 1),
+        ArrowUp: () => focusItem(at - 1),
+        Home: () => focusItem(0),
+        End: () => focusItem(items.length - 1),
+      };
       if (e.key === 'Escape') {
         closeMenu();
         el.exportButton.focus();
         e.stopPropagation();
+      } else if (e.key === 'Tab') closeMenu();
+      else if (moves[e.key]) {
+        moves[e.key]!();
+        e.preventDefault();
+        e.stopPropagation();
       }
+    });
+    el.exportButton.addEventListener('keydown', (e) => {
+      if (e.key !== 'ArrowDown' && e.key !== 'ArrowUp') return;
+      e.preventDefault();
+      el.exportMenu.hidden = false;
+      el.exportButton.setAttribute('aria-expanded', 'true');
+      focusItem(e.key === 'ArrowDown' ? 0 : -1);
     });
     document.addEventListener('pointerdown', (e) => {
       if (!(e.target as Element).closest('.menu')) closeMenu();
