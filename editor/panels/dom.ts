@@ -118,18 +118,46 @@ export function bindMenu(button: HTMLButtonElement, menu: HTMLElement): () => vo
     menu.hidden = true;
     button.setAttribute('aria-expanded', 'false');
   };
+  // The ARIA menu pattern: arrows move between the items (wrapping), Home and End go to the first and last, Tab and
+  // Escape close the menu; only the focused item is in the Tab order.
+  const items = () => [...menu.querySelectorAll<HTMLButtonElement>('[role="menuitem"]')];
+  for (const b of items()) b.tabIndex = -1;
+  const focusItem = (i: number) => {
+    const list = items();
+    list[((i % list.length) + list.length) % list.length]?.focus();
+  };
   button.addEventListener('click', () => {
     const open = menu.hidden;
     menu.hidden = !open;
     button.setAttribute('aria-expanded', String(open));
-    if (open) menu.querySelector('button')?.focus();
+    if (open) focusItem(0);
   });
   menu.addEventListener('keydown', (e) => {
+    const list = items();
+    const at = list.indexOf(document.activeElement as HTMLButtonElement);
+    const moves: Record<string, () => void> = {
+      ArrowDown: () => focusItem(at + 1),
+      ArrowUp: () => focusItem(at - 1),
+      Home: () => focusItem(0),
+      End: () => focusItem(list.length - 1),
+    };
     if (e.key === 'Escape') {
       close();
       button.focus();
       e.stopPropagation();
+    } else if (e.key === 'Tab') close();
+    else if (moves[e.key]) {
+      moves[e.key]!();
+      e.preventDefault();
+      e.stopPropagation();
     }
+  });
+  button.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowDown' && e.key !== 'ArrowUp') return;
+    e.preventDefault();
+    menu.hidden = false;
+    button.setAttribute('aria-expanded', 'true');
+    focusItem(e.key === 'ArrowDown' ? 0 : -1);
   });
   document.addEventListener('pointerdown', (e) => {
     if (!(e.target as Element).closest('.menu')) close();
