@@ -194,10 +194,11 @@ test('copy and paste a path through the clipboard; duplicate; cut', async () => 
   expect(await data(page, 'paths')).toBe('3');
   // Duplicate (Ctrl+D) and cut (Edit menu).
   await page.keyboard.press('Control+d');
-  expect(await data(page, 'paths')).toBe('4');
+  await expect.poll(() => data(page, 'paths')).toBe('4');
   await page.click('#edit-button');
   await page.click('[data-edit="cut"]');
-  expect(await data(page, 'paths')).toBe('3');
+  // Cut writes the clipboard first (asynchronous), then deletes: wait for it rather than for a fixed time.
+  await expect.poll(() => data(page, 'paths')).toBe('3');
   expectNoProblems(ep);
   await ep.close();
 });
