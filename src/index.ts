@@ -138,8 +138,21 @@ export {
 } from './io/svg-parse.ts';
 export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
+export type { Intersection, IntersectionKind } from './measure/intersect-results.ts';
+export type { SplitPieces } from './measure/intersect-split.ts';
 export type { NearestResult } from './measure/nearest.ts';
-export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
+export {
+  DEFAULT_INTERSECTION_ACCURACY,
+  type IntersectionOptions,
+  intersections,
+} from './measure/spline-intersections.ts';
+export {
+  fromSVGPath,
+  HermiteSpline,
+  type HermiteSplineOptions,
+  splitAtIntersections,
+  type TangentSide,
+} from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
   type FrameClosure,

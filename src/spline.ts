@@ -51,12 +51,15 @@ import {
   curvatures as splineCurvatures,
   inflections as splineInflections,
 } from './measure/curvature.ts';
+import type { Intersection } from './measure/intersect-results.ts';
+import { type SplitPieces, splitAtIntersectionsData } from './measure/intersect-split.ts';
 import {
   type NearestResult,
   distance as splineDistance,
   nearest as splineNearest,
   nearestSegment as splineNearestSegment,
 } from './measure/nearest.ts';
+import { type IntersectionOptions, intersections as splineIntersections } from './measure/spline-intersections.ts';
 import { type InterpolateOptions, interpolateData } from './tangents/interpolate.ts';
 
 export type { HermiteSplineOptions } from './core/spline-options.ts';
@@ -420,6 +423,14 @@ export class HermiteSpline {
     return splineNearest(this.#data, q, out);
   }
 
+  /**
+   * Every intersection with `other`, or the self-intersections when it is omitted, each once, sorted by ua
+   * (`intersections(this, other, options)`: crossings, touches and overlap ends, within `options.accuracy`).
+   */
+  intersections(other?: HermiteSpline, options?: IntersectionOptions): Intersection[] {
+    return splineIntersections(this, other, options);
+  }
+
   /** The index of the segment that holds the nearest point to `q` (see {@link nearest}). */
   nearestSegment(q: ArrayLike<number>): number {
     return splineNearestSegment(this.#data, q);
@@ -587,4 +598,28 @@ export function dataOf(spline: HermiteSpline): SplineData {
  */
 export function fromSVGPath(d: string, options?: SVGParseOptions): HermiteSpline[] {
   return parseSVGPathData(d, options).map((data) => HermiteSpline.fromData(data));
+}
+
+/**
+ * Cuts `a` and `b` at every intersection of the two (`intersections(a, b, options)`, overlap ends included) and
+ * returns the pieces of each in order along it, with the intersections used; with `b` omitted, `a` is cut at both
+ * parameters of each self-intersection. The pieces are open splines on the original parameters (a closed curve's
+ * piece across its seam runs on past u_N, shifted by the period) and meet end to start at the cuts; a curve without
+ * intersections comes back whole. The first step of boolean operations (docs/formulas.md F21 lists what those still
+ * need). @throws as {@link intersections}.
+ * @example
+ * ```ts
+ * const line = HermiteSpline.interpolate([[-2, 0], [2, 0]]);
+ * const circle = HermiteSpline.interpolate([[1, 0], [0, 1], [-1, 0], [0, -1]], { closed: true });
+ * const { a, b } = splitAtIntersections(line, circle);
+ * [a.length, b.length]; // [3, 2]: outside, inside, outside; the upper and the lower arc
+ * ```
+ */
+export function splitAtIntersections(
+  a: HermiteSpline,
+  b?: HermiteSpline,
+  options?: IntersectionOptions,
+): SplitPieces<HermiteSpline> {
+  const r = splitAtIntersectionsData(a, b, options);
+  return { a: r.a.map(HermiteSpline.fromData), b: r.b.map(HermiteSpline.fromData), intersections: r.intersections };
 }
