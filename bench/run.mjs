@@ -27,6 +27,7 @@ const WORKLOADS = [
   ['W6', 'w6-svg.mjs'],
   ['W7', 'w7-editor.mjs'],
   ['A1', 'a1-playback.mjs'],
+  ['I1', 'i1-intersect.mjs'],
 ];
 
 const args = process.argv.slice(2);
