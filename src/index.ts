@@ -97,6 +97,7 @@ export {
 } from './core/segment.ts';
 export type { Location } from './core/spline-data.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
+export { JOIN_CONNECTIONS, type JoinConnection, type JoinOptions } from './core/spline-join.ts';
 export {
   createDocument,
   documentToJSON,
@@ -106,6 +107,15 @@ export {
   parseDocument,
   splineFromJSON,
 } from './hermite-document.ts';
+export {
+  type FillRule,
+  HermitePath,
+  type HermitePathOptions,
+  type HermitePathSVGOptions,
+  type PathNearestResult,
+  parseSVG,
+  type SVGDocument,
+} from './hermite-path.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
@@ -122,6 +132,7 @@ export {
   type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
+export { PATH_FORMAT, type PathJSON } from './io/json-path.ts';
 export {
   type HermiteJSONError,
   HermiteJSONRangeError,
@@ -130,6 +141,12 @@ export {
   JSON_LIMITS,
   type JSONLimits,
 } from './io/json-read.ts';
+export {
+  MAX_SVG_DEPTH,
+  MAX_SVG_DOCUMENT_LENGTH,
+  MAX_SVG_ELEMENTS,
+  type SVGDocumentOptions,
+} from './io/svg-document.ts';
 export {
   MAX_SVG_COORDINATE,
   MAX_SVG_PATH_LENGTH,
@@ -146,6 +163,7 @@ export {
   type IntersectionOptions,
   intersections,
 } from './measure/spline-intersections.ts';
+export { FILL_RULES } from './path/path-data.ts';
 export {
   fromSVGPath,
   HermiteSpline,
