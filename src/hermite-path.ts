@@ -5,13 +5,20 @@
  */
 import { describe, knownKeys, readVector } from './base/validate.ts';
 import type { PathSink } from './core/path-sink.ts';
+import type { SplineData } from './core/spline-data.ts';
 import type { JoinOptions } from './core/spline-join.ts';
 import { type PathJSON, pathDataFromJSON, pathToJSON } from './io/json-path.ts';
 import { parseSVGDocument, type SVGDocumentData, type SVGDocumentOptions } from './io/svg-document.ts';
 import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
 import { SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
 import type { Bounds } from './measure/bounds.ts';
+import type { Intersection } from './measure/intersect-results.ts';
 import { nearestAmong } from './measure/nearest.ts';
+import {
+  type IntersectionOptions,
+  intersectionAccuracy,
+  intersectionArgument,
+} from './measure/spline-intersections.ts';
 import {
   createPathData,
   drawPath,
@@ -30,6 +37,7 @@ import {
   splitSubpath,
   subpathToLine,
 } from './path/path-edit.ts';
+import { intersectCurveLists } from './path/path-intersections.ts';
 import { containsPoint, windingNumber } from './path/winding.ts';
 import { dataOf, HermiteSpline } from './spline.ts';
 
@@ -270,6 +278,14 @@ export class HermitePath {
   }
 
   /**
+   * Every intersection with `other` (a path or a spline), or the self-intersections of this path (within and between
+   * its subpaths) when it is omitted: `intersections(this, other, options)`.
+   */
+  intersections(other?: HermitePath | HermiteSpline, options?: IntersectionOptions): Intersection[] {
+    return intersections(this, other, options);
+  }
+
+  /**
    * The exact nearest point of the path to q = [x, y]: `{ subpath, u, point, distance, segment, t }`, with one
    * bounding-box tree over the segments of all subpaths (built once per path), and the quintic method, accuracy and
    * conventions of `HermiteSpline.nearest`. Ties go to the smaller subpath index, then the smaller u.
@@ -401,4 +417,43 @@ export function parseSVG(text: string, options?: SVGDocumentOptions): SVGDocumen
     height: doc.height,
     ids: doc.ids,
   });
+}
+
+/** The curves of an `intersections` argument: a path's subpaths, or one spline. */
+function curvesOf(value: unknown, name: string): readonly SplineData[] {
+  if (value instanceof HermitePath) return readPath(value).subpaths;
+  return [intersectionArgument(value, name)];
+}
+
+/**
+ * Every intersection of `a` and `b` (each a `HermiteSpline` or a `HermitePath`), or the self-intersections of `a` when
+ * `b` is omitted (for a path: within each subpath and between any two), each once (docs/formulas.md F21). Each result
+ * is `{ ua, ub, point, kind, ia?, ib? }`: spline parameters on the two curves, the point a(ua) (within
+ * `options.accuracy` of the true intersection, as b(ub) is), `'crossing'`, `'touching'`, `'overlap-start'` or
+ * `'overlap-end'`, and the subpath indices `ia`, `ib` where the argument is a path (for a path's
+ * self-intersections both). Sorted by ia, then ua. For two splines this is the `intersections` of
+ * measure/spline-intersections.ts, which states the method, the accuracy at touches and the scale rule.
+ * @throws TypeError if an argument is neither a HermiteSpline nor a HermitePath; RangeError for dimension < 2, mixed
+ *   dimensions, or a bad `options.accuracy`.
+ * @example
+ * ```ts
+ * const p = HermitePath.fromSVGPath('M0 0 L2 2 M0 2 L2 0');
+ * intersections(p).map((r) => [r.ia, r.ib, r.kind]); // [[0, 1, 'crossing']]
+ * ```
+ */
+export function intersections(
+  a: HermiteSpline | HermitePath,
+  b?: HermiteSpline | HermitePath,
+  options?: IntersectionOptions,
+): Intersection[] {
+  const as = curvesOf(a, 'a');
+  const bs = b === undefined ? undefined : curvesOf(b, 'b');
+  const all = [...as, ...(bs ?? [])];
+  const odd = all.find((c) => c.dimension !== all[0]!.dimension);
+  if (odd) {
+    throw new RangeError(`b must have the dimension of a (${all[0]!.dimension}), got dimension ${odd.dimension}`);
+  }
+  const accuracy = intersectionAccuracy(options, [...as, ...(bs ?? [])]);
+  const aIsPath = a instanceof HermitePath;
+  return intersectCurveLists(as, bs, accuracy, aIsPath, b === undefined ? aIsPath : b instanceof HermitePath);
 }

@@ -112,6 +112,7 @@ export {
   HermitePath,
   type HermitePathOptions,
   type HermitePathSVGOptions,
+  intersections,
   type PathNearestResult,
   parseSVG,
   type SVGDocument,
@@ -158,11 +159,7 @@ export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { Intersection, IntersectionKind } from './measure/intersect-results.ts';
 export type { SplitPieces } from './measure/intersect-split.ts';
 export type { NearestResult } from './measure/nearest.ts';
-export {
-  DEFAULT_INTERSECTION_ACCURACY,
-  type IntersectionOptions,
-  intersections,
-} from './measure/spline-intersections.ts';
+export { DEFAULT_INTERSECTION_ACCURACY, type IntersectionOptions } from './measure/spline-intersections.ts';
 export { FILL_RULES } from './path/path-data.ts';
 export {
   fromSVGPath,

@@ -110,7 +110,13 @@ export async function run({ quick, timing }) {
   if (paper) {
     const pa = paperPath(paper, g1.beziers, g1.segments);
     const pb = paperPath(paper, g2.beziers, g2.segments);
-    const peer = { name: 'paper', label: `paper ${versionOf('paper')} (getIntersections)`, points: [], roots, count: 0 };
+    const peer = {
+      name: 'paper',
+      label: `paper ${versionOf('paper')} (getIntersections)`,
+      points: [],
+      roots,
+      count: 0,
+    };
     peers.push(peer);
     cases.push({
       name: 'paper',
