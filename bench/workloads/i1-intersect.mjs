@@ -4,8 +4,12 @@
 //   bezier-js: curve.intersects(other, 1e-9) per pair of segments whose bbox() overlap (a box cull, as its users
 //   write it), for the first 100 segments of a against all of b (it is slow; timed and checked on that part).
 // Errors against the independent oracle of the tests (test/support/intersection-oracle.ts: subdivision to 1e-6 boxes
-// and Newton polish, loaded here through esbuild): per library, the crossings it misses, the ones it reports twice or
-// more (duplicates), results with no true crossing near them (extra), and the largest distance of a matched point.
+// and Newton polish, loaded here through esbuild), on the crossings of the first 100 segments of a (the oracle is
+// slow: ~1 ms per crossing): per library, the crossings it misses, the ones it reports twice or more (duplicates),
+// results with no true crossing near them (extra), and the largest distance of a matched point. Each library's
+// results on those segments are the ones scored (ours: ua < u_100; paper: curve index < 100). Totals are noted.
+// Timing (each run takes seconds): two interleaved rounds, the mean of the two; ours after one warm-up run, the peers
+// without one.
 import { readFileSync } from 'node:fs';
 import {
   bezierJsCurves,
@@ -87,24 +91,27 @@ export async function run({ quick, timing }) {
   const rows = [];
   const { oracleIntersections } = await loadOracle();
   const t0 = performance.now();
-  const roots = oracleIntersections(g1.beziers, g2.beziers, 2, 1e-6);
-  notes.push(`oracle: ${roots.length.toLocaleString('en-US')} crossings in ${ms(performance.now() - t0)}.`);
   const peerSegments = quick ? 10 : 100;
-  const peerRoots = roots.filter((r) => r.segA < peerSegments);
+  const roots = oracleIntersections(g1.beziers.subarray(0, 8 * peerSegments), g2.beziers, 2, 1e-6);
+  notes.push(
+    `oracle: ${roots.length.toLocaleString('en-US')} crossings of the first ${peerSegments} segments of a ` +
+      `in ${ms(performance.now() - t0)}.`,
+  );
+  const peerRoots = roots;
+  const uLimit = g1.spline.knots[peerSegments];
   // A match is a reported point within 1e-7 of a true crossing (the closest two true crossings here are farther
   // apart than that, and every library reports far more accurately when it finds a crossing at all).
   const tol = 1e-7;
 
   let ours = [];
   const cases = [
-    { name: 'hermite', op: () => (ours = hermite.intersections(g1.spline, g2.spline, { accuracy: 1e-9 })) },
     {
-      name: 'hermite fresh',
-      op: (s) => hermite.intersections(s[0], s[1], { accuracy: 1e-9 }),
-      prepare: () => [freshSpline(g1.spline), freshSpline(g2.spline)],
+      name: 'hermite',
+      op: () => (ours = hermite.intersections(g1.spline, g2.spline, { accuracy: 1e-9 })),
+      overrides: { minRoundMs: 0, warmupMs: 0, warmupOps: 1 },
     },
   ];
-  const slow = { minRoundMs: 0, warmupMs: 0, warmupOps: 1 };
+  const slow = { minRoundMs: 0, warmupMs: 0, warmupOps: 0 };
   const peers = [];
   const paper = loadPaper();
   if (paper) {
@@ -122,7 +129,10 @@ export async function run({ quick, timing }) {
       name: 'paper',
       op: () => {
         const found = pa.getIntersections(pb);
-        peer.points = found.flatMap((loc) => [loc.point.x, loc.point.y]);
+        peer.total = found.length;
+        peer.points = found
+          .filter((loc) => loc.curve.index < peerSegments)
+          .flatMap((loc) => [loc.point.x, loc.point.y]);
       },
       overrides: slow,
     });
@@ -162,13 +172,23 @@ export async function run({ quick, timing }) {
     });
   } else notes.push('bezier-js is not installed: skipped.');
 
-  const t = timeCases(cases, { ...timing, rounds: quick ? 1 : 3 });
+  const fresh = [freshSpline(g1.spline), freshSpline(g2.spline)];
+  const f0 = performance.now();
+  hermite.intersections(fresh[0], fresh[1], { accuracy: 1e-9 });
+  const freshMs = performance.now() - f0;
+  const t = timeCases(cases, { ...timing, rounds: quick ? 1 : 2 });
   const ourScore = score(
-    ours.flatMap((r) => [r.point[0], r.point[1]]),
+    ours.filter((r) => r.ua < uLimit).flatMap((r) => [r.point[0], r.point[1]]),
     roots,
     tol,
   );
-  notes.push(`hermite on fresh splines (box trees built in the call): ${ms(t['hermite fresh'].ms)}.`);
+  const paperPeer = peers.find((p) => p.name === 'paper');
+  notes.push(
+    `totals over all segments: hermite ${ours.length.toLocaleString('en-US')}` +
+      (paperPeer ? `, paper ${paperPeer.total.toLocaleString('en-US')}` : '') +
+      ' intersections.',
+  );
+  notes.push(`hermite on fresh splines (box trees built in the call, one cold run): ${ms(freshMs)}.`);
   const kinds = {};
   for (const r of ours) kinds[r.kind] = (kinds[r.kind] ?? 0) + 1;
   notes.push(`hermite kinds: ${JSON.stringify(kinds)}.`);
@@ -179,7 +199,7 @@ export async function run({ quick, timing }) {
     const loose = peer.name === 'bezier' ? `; within 3e-4: ${describeScore(score(peer.points, peer.roots, 3e-4))}` : '';
     rows.push({
       library: peer.label,
-      throughput: rate(peer.roots.length, t[peer.name].ms, 'crossings'),
+      throughput: rate(peer.name === 'paper' ? peer.total : peer.roots.length, t[peer.name].ms, 'crossings'),
       error: `within ${sig(tol)}: ${describeScore(s)}${loose}`,
     });
   }
@@ -193,7 +213,7 @@ export async function run({ quick, timing }) {
   }
   rows.unshift({
     library: 'hermite (intersections, accuracy 1e-9)',
-    throughput: rate(roots.length, t.hermite.ms, 'crossings'),
+    throughput: rate(ours.length, t.hermite.ms, 'crossings'),
     error: `within ${sig(tol)}: ${describeScore(ourScore)}`,
     goal: goals.join('; '),
     met,
