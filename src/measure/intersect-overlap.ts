@@ -7,6 +7,7 @@
 import type { SplineData } from '../core/spline-data.ts';
 import { polynomialRoots } from '../math/poly-roots.ts';
 import { pieceBezier } from './intersect-clip.ts';
+import { projectionQuintic } from './nearest.ts';
 
 /** An overlap of segment sa of a with segment sb of b: a's [ta0, ta1] (ta0 < ta1) runs along b's tb0 → tb1. */
 export interface SegmentOverlap {
@@ -41,32 +42,7 @@ function distanceSq(data: SplineData, s: number, t: number): number {
  */
 let lastSq = 0;
 function project(data: SplineData, s: number): number {
-  const d = data.dimension;
-  const c = data.coefficients;
-  let e0 = 0;
-  let e1 = 0;
-  let e2 = 0;
-  let e3 = 0;
-  let e4 = 0;
-  let e5 = 0;
-  for (let k = 0, j = s * d * 4; k < d; k++, j += 4) {
-    const a0 = c[j]! - q[k]!;
-    const a1 = c[j + 1]!;
-    const a2 = c[j + 2]!;
-    const a3 = c[j + 3]!;
-    e0 += a0 * a1;
-    e1 += 2 * a0 * a2 + a1 * a1;
-    e2 += 3 * a0 * a3 + 3 * a1 * a2;
-    e3 += 4 * a1 * a3 + 2 * a2 * a2;
-    e4 += 5 * a2 * a3;
-    e5 += 3 * a3 * a3;
-  }
-  quintic[0] = e0;
-  quintic[1] = e1;
-  quintic[2] = e2;
-  quintic[3] = e3;
-  quintic[4] = e4;
-  quintic[5] = e5;
+  projectionQuintic(data, s, q, quintic);
   let best = 0;
   let bestSq = distanceSq(data, s, 0);
   const end = distanceSq(data, s, 1);

@@ -93,10 +93,13 @@ function offer(data: SplineData, s: number, t: number, q: Float64Array, segments
   }
 }
 
-/** Solves piece [t0, t1] of segment s exactly: its ends and the roots of (P − q)·P′ inside. */
-function solvePiece(data: SplineData, s: number, t0: number, t1: number, q: Float64Array, segments: number): void {
+/**
+ * The quintic (P(t) − q)·P′(t) of segment s, ascending coefficients into out[0 … 5]: with P − q = a0 + a1 t + a2 t² +
+ * a3 t³ (a0 = c0 − q) and P′ = c1 + 2c2 t + 3c3 t² (docs/formulas.md F19). Its roots in [0, 1] are the stationary
+ * points of |P − q|². Also used by the overlap test of intersections.
+ */
+export function projectionQuintic(data: SplineData, s: number, q: ArrayLike<number>, out: Float64Array): void {
   const { dimension: d, coefficients: c } = data;
-  // (P − q)·P′ with P − q = a0 + a1 t + a2 t² + a3 t³ (a0 = c0 − q) and P′ = c1 + 2c2 t + 3c3 t².
   let e0 = 0;
   let e1 = 0;
   let e2 = 0;
@@ -117,12 +120,17 @@ function solvePiece(data: SplineData, s: number, t0: number, t1: number, q: Floa
     e4 += a2 * b2 + a3 * b1;
     e5 += a3 * b2;
   }
-  quintic[0] = e0;
-  quintic[1] = e1;
-  quintic[2] = e2;
-  quintic[3] = e3;
-  quintic[4] = e4;
-  quintic[5] = e5;
+  out[0] = e0;
+  out[1] = e1;
+  out[2] = e2;
+  out[3] = e3;
+  out[4] = e4;
+  out[5] = e5;
+}
+
+/** Solves piece [t0, t1] of segment s exactly: its ends and the roots of (P − q)·P′ inside. */
+function solvePiece(data: SplineData, s: number, t0: number, t1: number, q: Float64Array, segments: number): void {
+  projectionQuintic(data, s, q, quintic);
   offer(data, s, t0, q, segments);
   offer(data, s, t1, q, segments);
   const found = polynomialRoots(roots, quintic, t0, t1);
