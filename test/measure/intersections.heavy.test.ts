@@ -62,11 +62,10 @@ describe('intersections, many random cases (heavy)', () => {
         const found = intersections(a, undefined, { accuracy });
         const { bez, at } = pieces(a, 4);
         // Every pair of distinct quarters (the oracle on the list against itself, then i < j and no shared corner).
-        const roots = oracleIntersections(bez, bez, 2, 1e-6).filter((x) => {
-          if (x.segA >= x.segB) return false;
+        const roots = oracleIntersections(bez, bez, 2, 1e-6, (i, j) => i >= j).filter((x) => {
           const [, , a1] = at[x.segA]!;
           const [, b0] = at[x.segB]!;
-          const consecutive = x.segB === x.segA + 1 && a1 === b0;
+          const consecutive = x.segB === x.segA + 1 && Math.abs(a1 - b0) < 1e-12;
           return !(consecutive && x.tA > 1 - 1e-6 && x.tB < 1e-6);
         });
         total += roots.length;

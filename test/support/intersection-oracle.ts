@@ -81,9 +81,16 @@ function box(p: number[], d: number): { lo: number[]; hi: number[]; size: number
 
 /**
  * The transversal intersections of two chains of cubic Béziers (`a`, `b`: 4·d numbers per segment), to about 1e-14
- * relative, sorted by segA + tA. `tiny` is the box size (absolute) at which Newton takes over.
+ * relative, sorted by segA + tA. `tiny` is the box size (absolute) at which Newton takes over; `skip(i, j)` leaves a
+ * pair of segments out (for a chain against itself: i ≥ j, which includes the identical pairs i = j).
  */
-export function oracleIntersections(a: Float64Array, b: Float64Array, d: number, tiny: number): OracleRoot[] {
+export function oracleIntersections(
+  a: Float64Array,
+  b: Float64Array,
+  d: number,
+  tiny: number,
+  skip?: (i: number, j: number) => boolean,
+): OracleRoot[] {
   const na = a.length / (4 * d);
   const nb = b.length / (4 * d);
   const roots: OracleRoot[] = [];
@@ -162,6 +169,7 @@ export function oracleIntersections(a: Float64Array, b: Float64Array, d: number,
   for (let i = 0; i < na; i++) {
     const p = Array.from(a.subarray(4 * d * i, 4 * d * (i + 1)));
     for (let j = 0; j < nb; j++) {
+      if (skip?.(i, j)) continue;
       const q = Array.from(b.subarray(4 * d * j, 4 * d * (j + 1)));
       recurse(i, p, 0, 1, j, q, 0, 1, 0);
     }
