@@ -1,15 +1,16 @@
 // I1 intersections: two 999-segment Catmull–Rom splines through 1,000 seeded random points each in the unit square
 // (the shared geometry of bench/lib/geometry.mjs, two seeds), which cross about 2·10⁵ times.
 //   ours: intersections(a, b, { accuracy: 1e-9 }) · paper: pathA.getIntersections(pathB) on the same Béziers ·
-//   bezier-js: curve.intersects(other, 1e-9) per pair of segments whose bbox() overlap (a box cull, as its users
-//   write it), for the first 100 segments of a against all of b (it is slow; timed and checked on that part).
+//   bezier-js: curve.intersects(other, 1e-4) per pair of segments whose bbox() overlap (a box cull, as its users
+//   write it), for the first 2 segments of a against all of b (it is slow; timed and checked on that part). Its
+//   threshold is 1e-4 because it prints t to 5 digits anyway; 1e-9 took ~70 ms per crossing.
 // Errors against the independent oracle of the tests (test/support/intersection-oracle.ts: subdivision to 1e-6 boxes
-// and Newton polish, loaded here through esbuild), on the crossings of the first 100 segments of a (the oracle is
+// and Newton polish, loaded here through esbuild), on the crossings of the first 40 segments of a (the oracle is
 // slow: ~1 ms per crossing): per library, the crossings it misses, the ones it reports twice or more (duplicates),
 // results with no true crossing near them (extra), and the largest distance of a matched point. Each library's
-// results on those segments are the ones scored (ours: ua < u_100; paper: curve index < 100). Totals are noted.
-// Timing (each run takes seconds): two interleaved rounds, the mean of the two; ours after one warm-up run, the peers
-// without one.
+// results on those segments are the ones scored (ours: ua < u_40; paper: curve index < 40). Totals are noted.
+// Timing (each run takes seconds, on a shared 2-core machine): one interleaved round; ours after one warm-up run,
+// the peers without one.
 import { readFileSync } from 'node:fs';
 import {
   bezierJsCurves,
@@ -91,13 +92,15 @@ export async function run({ quick, timing }) {
   const rows = [];
   const { oracleIntersections } = await loadOracle();
   const t0 = performance.now();
-  const peerSegments = quick ? 10 : 100;
+  const peerSegments = quick ? 10 : 40;
   const roots = oracleIntersections(g1.beziers.subarray(0, 8 * peerSegments), g2.beziers, 2, 1e-6);
   notes.push(
     `oracle: ${roots.length.toLocaleString('en-US')} crossings of the first ${peerSegments} segments of a ` +
       `in ${ms(performance.now() - t0)}.`,
   );
   const peerRoots = roots;
+  // bezier-js takes ~50 ms per crossing even at threshold 1e-4: it gets the first 2 segments of a (~400 crossings).
+  const bezierSegments = 2;
   const uLimit = g1.spline.knots[peerSegments];
   // A match is a reported point within 1e-7 of a true crossing (the closest two true crossings here are farther
   // apart than that, and every library reports far more accurately when it finds a crossing at all).
@@ -140,15 +143,15 @@ export async function run({ quick, timing }) {
 
   const Bezier = await loadBezierJs();
   if (Bezier) {
-    const ca = bezierJsCurves(Bezier, g1.beziers, g1.segments).slice(0, peerSegments);
+    const ca = bezierJsCurves(Bezier, g1.beziers, g1.segments).slice(0, bezierSegments);
     const cb = bezierJsCurves(Bezier, g2.beziers, g2.segments);
     const boxA = ca.map((c) => c.bbox());
     const boxB = cb.map((c) => c.bbox());
     const peer = {
       name: 'bezier',
-      label: `bezier-js ${versionOf('bezier-js')} (intersects per box-culled pair; first ${peerSegments} segments of a)`,
+      label: `bezier-js ${versionOf('bezier-js')} (intersects(·, 1e-4) per box-culled pair; first ${bezierSegments} segments of a)`,
       points: [],
-      roots: peerRoots,
+      roots: peerRoots.filter((r) => r.segA < bezierSegments),
     };
     peers.push(peer);
     cases.push({
@@ -160,7 +163,7 @@ export async function run({ quick, timing }) {
           for (let j = 0; j < cb.length; j++) {
             const y = boxB[j];
             if (x.x.min > y.x.max || y.x.min > x.x.max || x.y.min > y.y.max || y.y.min > x.y.max) continue;
-            for (const hit of ca[i].intersects(cb[j], 1e-9)) {
+            for (const hit of ca[i].intersects(cb[j], 1e-4)) {
               const p = ca[i].get(Number(hit.split('/')[0]));
               points.push(p.x, p.y);
             }
@@ -176,7 +179,7 @@ export async function run({ quick, timing }) {
   const f0 = performance.now();
   hermite.intersections(fresh[0], fresh[1], { accuracy: 1e-9 });
   const freshMs = performance.now() - f0;
-  const t = timeCases(cases, { ...timing, rounds: quick ? 1 : 2 });
+  const t = timeCases(cases, { ...timing, rounds: 1 });
   const ourScore = score(
     ours.filter((r) => r.ua < uLimit).flatMap((r) => [r.point[0], r.point[1]]),
     roots,
