@@ -112,6 +112,7 @@ export {
   HermitePath,
   type HermitePathOptions,
   type HermitePathSVGOptions,
+  intersections,
   type PathNearestResult,
   parseSVG,
   type SVGDocument,
@@ -172,10 +173,19 @@ export {
   toLottie,
 } from './lottie.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
+export type { Intersection, IntersectionKind } from './measure/intersect-results.ts';
+export type { SplitPieces } from './measure/intersect-split.ts';
 export type { NearestResult } from './measure/nearest.ts';
+export { DEFAULT_INTERSECTION_ACCURACY, type IntersectionOptions } from './measure/spline-intersections.ts';
 export { FILL_RULES } from './path/path-data.ts';
 export type { PathHandle } from './path/path-handle.ts';
-export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
+export {
+  fromSVGPath,
+  HermiteSpline,
+  type HermiteSplineOptions,
+  splitAtIntersections,
+  type TangentSide,
+} from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
   type FrameClosure,
