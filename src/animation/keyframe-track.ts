@@ -204,7 +204,7 @@ export class KeyframeTrack {
     return o;
   }
 
-  /** The value of key i (rotations: as stored, hemisphere-consistent). */
+  /** The value of key i (rotations: as given, never hemisphere-flipped). */
   keyValue(i: number, out?: Float64Array): Float64Array {
     return this.#key(this.#data.values, i, out);
   }

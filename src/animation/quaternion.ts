@@ -14,8 +14,10 @@
  *   Ends, the analogue of the natural end (F11): ω_0 = (3ρ_0 − ω_1)/2 and ω_{n−1} = (3ρ_{n−2} − ω_{n−2})/2 (exact for
  *   rotations about a fixed axis, where the rule reduces to the scalar one on the angle); two keys give ω = ρ_0.
  * - `'linear'`: in = ρ_{i−1}·q_i, out = ρ_i·q_i (the slerp velocities); `'flat'`: 0; `'free'`, `'broken'`: given.
- * Rotation end tangents do not depend on the wrap mode. Keys are made hemisphere-consistent at construction
- * (`track-options.ts`), so ρ is always the shortest rotation.
+ * Rotation end tangents do not depend on the wrap mode. Keys are stored as given, never hemisphere-flipped (q and −q
+ * are the same rotation, but flipping a key of a Hermite segment changes its curve, which glTF defines on the stored
+ * triplets): ρ follows the arc of S³ between the stored keys, the path the cubic takes. Give consecutive keys a
+ * non-negative dot product for the short way round; `'linear'` (slerp) takes the short way by itself.
  * @see E. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985, doi 10.1145/325165.325242;
  *   the Python package `splines` 0.3.3, `splines.quaternion.KochanekBartels`; glTF 2.0 Appendix C.
  * @module
@@ -163,17 +165,22 @@ export function resolveRotationTangents(
 
 /**
  * Slerp between the keys at offsets a and b (glTF Appendix C), with its time derivatives, into `out` (value at 0,
- * velocity at 4, acceleration at 8). The angle between the keys on S³ is a = 2·atan2(|q₁ − q₀|, |q₁ + q₀|), stable
+ * velocity at 4, acceleration at 8). The shortest path: q₁ is replaced by sign(q₀·q₁)·q₁ (the same rotation), except
+ * that u = 1 gives the stored q₁. The angle between the keys on S³ is a = 2·atan2(|q₁ − q₀|, |q₁ + q₀|), stable
  * for tiny angles; q(u) = (sin((1−u)a)·q₀ + sin(ua)·q₁)/sin a, dq/du = a·(cos(ua)·q₁ − cos((1−u)a)·q₀)/sin a and
  * d²q/du² = −a²·q(u); divided by h and h² for time. Coincident keys give q₀ and zero derivatives. The inputs are
  * unit up to `QUATERNION_NORM_TOLERANCE`; the value is normalized.
  */
 export function slerpInto(out: Float64Array, values: Float64Array, a: number, b: number, u: number, h: number): void {
+  // Shortest path (glTF Appendix C: s = d/|d|): interpolate towards sign(q₀·q₁)·q₁, the same rotation as q₁.
+  let dot = 0;
+  for (let k = 0; k < 4; k++) dot += values[a + k]! * values[b + k]!;
+  const sign = dot < 0 ? -1 : 1;
   let dm = 0;
   let dp = 0;
   for (let k = 0; k < 4; k++) {
     const x = values[a + k]!;
-    const y = values[b + k]!;
+    const y = sign * values[b + k]!;
     dm += (y - x) * (y - x);
     dp += (y + x) * (y + x);
   }
@@ -190,11 +197,13 @@ export function slerpInto(out: Float64Array, values: Float64Array, a: number, b:
     const d0 = (-angle * Math.cos((1 - u) * angle)) / s / h;
     const d1 = (angle * Math.cos(u * angle)) / s / h;
     for (let k = 0; k < 4; k++) {
-      out[k] = c0 * values[a + k]! + c1 * values[b + k]!;
-      out[4 + k] = d0 * values[a + k]! + d1 * values[b + k]!;
+      out[k] = c0 * values[a + k]! + c1 * sign * values[b + k]!;
+      out[4 + k] = d0 * values[a + k]! + d1 * sign * values[b + k]!;
     }
   }
-  const r = Math.hypot(out[0]!, out[1]!, out[2]!, out[3]!);
+  // At u = 1 the key q₁ itself, as stored: the whole motion is negated there (−q is the same rotation, and value,
+  // velocity and acceleration keep one sign, so ω = q̇·q⁻¹ is unchanged).
+  const r = (u === 1 ? sign : 1) * Math.hypot(out[0]!, out[1]!, out[2]!, out[3]!);
   const w2 = -(angle / h) * (angle / h);
   for (let k = 0; k < 4; k++) {
     out[k]! /= r;

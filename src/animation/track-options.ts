@@ -115,7 +115,7 @@ export interface ParsedTrack {
   readonly count: number;
   readonly dimension: number;
   readonly times: Float64Array;
-  /** `count·dimension` values (rotations: hemisphere-consistent, see `readRotationKeys`). */
+  /** `count·dimension` values (rotations: as given, normalized when far from unit, see `readRotationKeys`). */
   readonly values: Float64Array;
   /** The given tangents, flat, or null. */
   readonly givenIn: Float64Array | null;
@@ -203,12 +203,12 @@ export function readWrap(value: unknown, name = 'wrap'): TrackWrap {
 }
 
 /**
- * Makes rotation keys hemisphere-consistent: key i is negated (with its given tangents) when its dot product with
- * key i − 1 is negative, so that consecutive keys are the shortest way round (q and −q are the same rotation).
- * Keys far from unit length are normalized (see {@link QUATERNION_NORM_TOLERANCE}).
+ * Checks rotation keys: keys far from unit length are normalized (see {@link QUATERNION_NORM_TOLERANCE}). Keys are
+ * never hemisphere-flipped: glTF 2.0 Appendix C evaluates a CUBICSPLINE rotation on the stored triplets, and negating
+ * a key (with its tangents) changes that curve; only slerp takes the shortest path (`quaternion.ts`).
  * @throws RangeError for a key of norm below {@link MIN_QUATERNION_NORM}.
  */
-function readRotationKeys(values: Float64Array, givenIn: Float64Array | null, givenOut: Float64Array | null): void {
+function readRotationKeys(values: Float64Array): void {
   const n = values.length / 4;
   for (let i = 0; i < n; i++) {
     const o = 4 * i;
@@ -217,15 +217,6 @@ function readRotationKeys(values: Float64Array, givenIn: Float64Array | null, gi
       throw new RangeError(`values[${i}] is a quaternion of norm ${describe(norm)}; rotation keys must be non-zero`);
     }
     if (Math.abs(norm - 1) > QUATERNION_NORM_TOLERANCE) for (let k = 0; k < 4; k++) values[o + k]! /= norm;
-    if (i === 0) continue;
-    let dot = 0;
-    for (let k = 0; k < 4; k++) dot += values[o - 4 + k]! * values[o + k]!;
-    if (dot >= 0) continue;
-    for (let k = 0; k < 4; k++) {
-      values[o + k] = -values[o + k]!;
-      if (givenIn) givenIn[o + k] = -givenIn[o + k]!;
-      if (givenOut) givenOut[o + k] = -givenOut[o + k]!;
-    }
   }
 }
 
@@ -254,7 +245,7 @@ export function parseTrackOptions(options: unknown): ParsedTrack {
   const times = readKnots(o.times, 'times', n);
   const givenIn = readKeyVectors(o.inTangents, 'inTangents', n, d)?.[0] ?? null;
   const givenOut = readKeyVectors(o.outTangents, 'outTangents', n, d)?.[0] ?? null;
-  if (kind === 'rotation') readRotationKeys(values, givenIn, givenOut);
+  if (kind === 'rotation') readRotationKeys(values);
   const interpolation = readChoices(o.interpolation, 'interpolation', n, INTERPOLATIONS, new Uint8Array(n));
   const modes = readChoices(
     o.tangentMode,

@@ -134,6 +134,41 @@ describe('glTF CUBICSPLINE (Appendix C)', () => {
       for (let j = 0; j < 3; j++) assertClose(track.value(tc)[j]!, expected[j]!, { abs: 5e-6 }, `t = ${tc}`);
     }
   });
+  test('CUBICSPLINE rotations from other exporters follow the spec (no hemisphere flip), and export writes them back', () => {
+    // The issue 15 repro as a file: keys (0, 0, 0, 1) and (0, 0, −√½, −√½), zero tangents. The spec gives
+    // normalize(½v0 + ½v1) = (0, 0, −0.9239, 0.3827) at t = ½ (a 225° turn), not the flipped 45°.
+    const h = Math.fround(Math.SQRT1_2);
+    const triplets = [
+      [0, 0, 0, 0],
+      [0, 0, 0, 1],
+      [0, 0, 0, 0],
+      [0, 0, 0, 0],
+      [0, 0, -h, -h],
+      [0, 0, 0, 0],
+    ];
+    const doc = handMadeGLTF([0, 1], triplets);
+    doc.animations[0].channels[0].target.path = 'rotation';
+    doc.accessors[1].type = 'VEC4';
+    const output = Float32Array.from(triplets.flat());
+    const input = Float32Array.of(0, 1);
+    const bytes = Buffer.concat([Buffer.from(input.buffer), Buffer.from(output.buffer)]);
+    doc.bufferViews[1].byteLength = output.byteLength;
+    doc.buffers[0] = {
+      byteLength: bytes.length,
+      uri: `data:application/octet-stream;base64,${bytes.toString('base64')}`,
+    };
+    const track = importGLTF(doc).tracks.get('box/rotation')!;
+    const mid = [0, 0, -h / 2, 1 / 2 - h / 2];
+    const r = Math.hypot(...mid);
+    // One normalization of exact halves: a few ulps; 1e-15.
+    for (let j = 0; j < 4; j++) assertClose(track.value(0.5)[j]!, mid[j]! / r, { abs: 1e-15 }, `value(0.5)[${j}]`);
+    // Export writes what was given: the same float32 triplets, bit for bit.
+    const back = exportGLTF(importGLTF(doc), { format: 'gltf' }) as Json;
+    expect(floats(back, back.animations[0].samplers[0].output)).toEqual(Array.from(output));
+    // And the round trip of unflipped data evaluates identically.
+    const again = importGLTF(back).tracks.get('box/rotation')!;
+    for (let s = 0; s <= 20; s++) expect(Array.from(again.value(s / 20))).toEqual(Array.from(track.value(s / 20)));
+  });
 });
 
 describe('glTF round trips', () => {
@@ -171,7 +206,7 @@ describe('glTF round trips', () => {
           for (let j = 0; j < p.length; j++) {
             // float32 rounds times by ≤ 6e-8·|t| ≤ 4e-7 s, which moves a value by |velocity| × that, plus 6e-8 relative
             // on values and tangents (·h ≤ 1 s): bound 4e-7·|v′| + 1e-7·(1 + |x| + |m|). A wrong tangent scaling would be
-            // off by O(0.1). Keys are stored hemisphere-consistent on both sides, so rotations compare componentwise.
+            // off by O(0.1). Keys are stored as given on both sides (never flipped), so rotations compare componentwise.
             const v = Math.abs(original.velocity(x)[j]!);
             assertClose(
               q[j]!,

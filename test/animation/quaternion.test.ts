@@ -66,7 +66,7 @@ describe('rotation tracks (unit quaternions x, y, z, w)', () => {
         const n = r.int(2, 6);
         const times = randomTimes(r, n, 0.2, 2);
         const values = [randomQuaternion(r)];
-        // Consecutive keys in one hemisphere (the library makes them so; the glTF formulas then agree verbatim).
+        // Consecutive keys in one hemisphere, so that the spec's slerp (sign s = d/|d|) and the test's agree verbatim.
         for (let i = 1; i < n; i++) {
           const q = randomQuaternion(r);
           const d = q.reduce((a, x, k) => a + x * values[i - 1]![k]!, 0);
@@ -117,12 +117,79 @@ describe('rotation tracks (unit quaternions x, y, z, w)', () => {
     expect(worst).toBeLessThan(2e-5);
   });
 
-  test('keys are made hemisphere-consistent: q and −q are the same rotation, and the path takes the short way', () => {
+  test("keys are stored as given (no hemisphere flip); 'linear' (slerp) still takes the short way", () => {
     const q0 = [0, 0, 0, 1];
     const q1 = [0, 0, -Math.sin(0.2), -Math.cos(0.2)]; // = −(rotation by 0.4 rad about z)
     const t = new KeyframeTrack({ kind: 'rotation', times: [0, 1], values: [q0, q1], interpolation: 'linear' });
-    expect(Array.from(t.keyValue(1))).toEqual([-0, -0, Math.sin(0.2), Math.cos(0.2)]);
+    expect(Array.from(t.keyValue(1))).toEqual(q1);
     assertClose(angleBetween(t.value(0.5), [0, 0, Math.sin(0.1), Math.cos(0.1)]), 0, { abs: 1e-7 }, 'half way');
+    // The end key reads back as stored (not as −q1; one normalization: 1 ulp), and its velocity is that of the same
+    // short-way motion there.
+    for (let j = 0; j < 4; j++) assertClose(t.value(1)[j]!, q1[j]!, { abs: 1e-15 }, `value(1)[${j}]`);
+    const v = t.velocity(1);
+    const omega = mul(Array.from(v), conj(q1)); // ω = q̇·q⁻¹ = half the angular velocity: +0.2 rad/s about z
+    assertClose(omega[2]!, 0.2, { abs: 1e-12 }, 'ω_z at the end');
+    // Random keys in random hemispheres: the spec's slerp (with s = d/|d|) inside the segments.
+    withSeed(SEED + 8, () => {
+      const g = rng(SEED + 8);
+      for (let run = 0; run < 20; run++) {
+        const times = randomTimes(g, 4, 0.2, 2);
+        const values = times.map(() => randomQuaternion(g));
+        const slerp = new KeyframeTrack({ kind: 'rotation', times, values, interpolation: 'linear' });
+        for (let s = 0; s < 20; s++) {
+          const x = g.uniform(times[0]!, times[3]!);
+          let k = 0;
+          while (times[k + 1]! <= x) k++;
+          const expected = gltfSlerp(values[k]!, values[k + 1]!, (x - times[k]!) / (times[k + 1]! - times[k]!));
+          // As in the slerp test above: 1e-12.
+          for (let j = 0; j < 4; j++) assertClose(slerp.value(x)[j]!, expected[j]!, { abs: 1e-12 }, `run ${run}`);
+        }
+      }
+    });
+  });
+
+  test('CUBICSPLINE rotations are the spec cubic on the stored triplets, then normalized (issue 15 item 1)', () => {
+    // The issue's repro: keys in opposite hemispheres, zero tangents. glTF: normalize(½v0 + ½v1) at t = ½.
+    const h = Math.SQRT1_2;
+    const zero = [0, 0, 0, 0];
+    const t = new KeyframeTrack({
+      kind: 'rotation',
+      times: [0, 1],
+      values: [
+        [0, 0, 0, 1],
+        [0, 0, -h, -h],
+      ],
+      inTangents: [zero, zero],
+      outTangents: [zero, zero],
+      tangentMode: 'broken',
+    });
+    const mid = [0, 0, -h / 2, 1 / 2 - h / 2];
+    const r = Math.hypot(...mid);
+    const got = t.value(0.5);
+    // One normalization of exactly representable halves: a few ulps; 1e-15.
+    for (let j = 0; j < 4; j++) assertClose(got[j]!, mid[j]! / r, { abs: 1e-15 }, `value(0.5)[${j}]`);
+    expect(Array.from(t.keyValue(1))).toEqual([0, 0, -h, -h]);
+    // Random keys in random hemispheres with random tangents: the normalized spec formula, componentwise.
+    withSeed(SEED + 7, () => {
+      const g = rng(SEED + 7);
+      for (let run = 0; run < 20; run++) {
+        const n = g.int(2, 6);
+        const times = randomTimes(g, n, 0.2, 2);
+        const values = times.map(() => randomQuaternion(g));
+        const a = values.map(() => [0, 1, 2, 3].map(() => g.uniform(-1, 1)));
+        const b = values.map(() => [0, 1, 2, 3].map(() => g.uniform(-1, 1)));
+        const cubic = new KeyframeTrack({ kind: 'rotation', times, values, inTangents: a, outTangents: b });
+        for (let s = 0; s < 30; s++) {
+          const x = g.uniform(times[0]!, times[n - 1]!);
+          const spec = gltfCubicSpline(x, times, values, a, b);
+          const norm = Math.hypot(...spec);
+          if (norm < 1e-3) continue; // near the origin of R⁴ the direction is ill-conditioned
+          const c = cubic.value(x);
+          // Both normalize the same cubic; rounding ≤ 1e-15·|terms|/|h| with |h| ≥ 1e-3: 1e-11.
+          for (let j = 0; j < 4; j++) assertClose(c[j]!, spec[j]! / norm, { abs: 1e-11 }, `cubic[${j}] run ${run}`);
+        }
+      }
+    });
   });
 
   test("'cycle-offset' composes the cycle rotation, 'linear' continues with the end angular velocity", () => {
