@@ -4,7 +4,7 @@ Run from the repository root:
 
     python3 -m venv .venv
     .venv/bin/pip install splines==0.3.3 scipy numpy
-    .venv/bin/python scripts/gen-reference.py
+    .venv/bin/python scripts/gen-reference.py            # or, to keep the committed cases: … --append
 
 Every case records the TypeScript options of `HermiteSpline.interpolate` (`method` + `options`), the points, the
 knots the reference used, the evaluation parameters `us` (all knots, a few values just inside the ends and just
@@ -27,7 +27,9 @@ Mappings (docs/formulas.md F5, F8, F9, F11, F13, F14):
                       cases are generated, against splines.CatmullRom. Non-uniform finite-difference has no
                       independent reference here.
 - natural          -> scipy.interpolate.CubicSpline(knots, points, bc_type): 'natural', ((1, a), (1, b)) for
-                      clamped, 'not-a-knot', and 'periodic' (points with the first appended at u_n) for closed.
+                      clamped, 'not-a-knot', and 'periodic' (points with the first appended at u_n) for closed;
+                      per end (`ends: [start, end]`): a tangent or {derivative: 1, value} -> (1, value),
+                      {derivative: 2, value} -> (2, value), 'natural', 'not-a-knot' (scipy_end).
                       Uniform-grid cases are also taken from splines.Natural (its non-uniform start row is wrong
                       in 0.3.3, docs/formulas.md F11, so it is not used on non-uniform grids).
 - monotone         -> scipy.interpolate.PchipInterpolator(knots, points) (componentwise, SciPy's end rule).
@@ -134,7 +136,8 @@ def splines_ends(ends):
         return 'natural'
     if isinstance(ends, str):
         return ends
-    return [[float(x) for x in ends[0]], [float(x) for x in ends[1]]]  # lists: splines compares them to strings
+    # lists: splines compares them to strings; an end may be 'natural' (issue 15's per-end cases)
+    return [e if isinstance(e, str) else [float(x) for x in e] for e in ends]
 
 
 def catmull_rom(name, points, *, knots=None, alpha=None, ends=None):
@@ -204,6 +207,16 @@ def finite_difference(name, points, *, knots=None, ends=None):
     add(name, 'finite-difference', options, points, curve.grid, splines_eval(curve), 'splines')
 
 
+def scipy_end(e):
+    """One end of our `ends: [start, end]` -> SciPy's bc_type entry: a tangent vector or {derivative: 1, value} is
+    (1, value), {derivative: 2, value} is (2, value), 'natural' and 'not-a-knot' are SciPy's strings."""
+    if isinstance(e, str):
+        return e
+    if isinstance(e, dict):
+        return (e['derivative'], np.asarray(e['value'], dtype=float))
+    return (1, np.asarray(e, dtype=float))
+
+
 def natural_scipy(name, points, knots, *, ends=None):
     closed = ends == 'closed'
     options = {'knots': knots}
@@ -218,7 +231,7 @@ def natural_scipy(name, points, knots, *, ends=None):
     elif ends == 'not-a-knot':
         bc = 'not-a-knot'
     else:
-        bc = ((1, np.asarray(ends[0], dtype=float)), (1, np.asarray(ends[1], dtype=float)))
+        bc = tuple(scipy_end(e) for e in ends)
     # extrapolate=False: with 'periodic' SciPy defaults to periodic extrapolation, which maps u_n back to u_0 and so
     # evaluates the START of segment 0 there (only d3 differs: the spline is C2). docs/design.md §4 wants the end of the
     # last segment at u_n, which is what PPoly does without wrapping; all our us are inside [u_0, u_n].
@@ -358,6 +371,49 @@ for m in ('akima', 'makima'):
     akima(f'{m} knots 3D', m, P3, K6)
     akima(f'{m} 3 points 2D', m, P2[:3], [0.0, 0.4, 2.0])
 
+# --- issue 15: SciPy's end conditions per end, `ends: [start, end]` -------------------------------------------------
+# Appended after every earlier case, so that the shared RNG gives the earlier cases the same `us` (bit-identical).
+# Each end is a tangent vector, {derivative: 1, value}, 'natural', 'not-a-knot' or {derivative: 2, value}; every pair
+# of the five, on 7 (2-D), 4 (1-D), 3 (3-D) and 2 (2-D) points, against CubicSpline(bc_type=(start, end)).
+
+
+def end_forms(dim, k):
+    """The five forms of one end for a spline of dimension `dim`; k varies the values."""
+    a = [0.75 - 0.5 * j + 0.25 * k for j in range(dim)]
+    b = [-1.5 + 0.625 * j - 0.5 * k for j in range(dim)]
+    return [
+        ('tangent', a),
+        ('d1', {'derivative': 1, 'value': b}),
+        ('natural', 'natural'),
+        ('not-a-knot', 'not-a-knot'),
+        ('d2', {'derivative': 2, 'value': [2.5 - 1.25 * j + 0.5 * k for j in range(dim)]}),
+    ]
+
+
+PER_END_SETS = [
+    ('2D 7 points', P2, K7),
+    ('1D 4 points', P1[:4], [0.0, 0.5, 2.0, 2.25]),
+    ('3D 3 points', P3[:3], [0.0, 0.4, 2.0]),
+    ('2D 2 points', P2[:2], [1.0, 3.0]),
+]
+for label, pts, kn in PER_END_SETS:
+    dim = len(pts[0])
+    for sname, start in end_forms(dim, 0):
+        for ename, end in end_forms(dim, 1):
+            natural_scipy(f'natural per-end {label} ({sname}, {ename})', pts, kn, ends=[start, end])
+# The issue's two named cases, with SciPy's exact spelling: ((1, 0), ...) as a zero first derivative.
+natural_scipy('natural per-end 2D 7 points (not-a-knot, (1, 0))', P2, K7,
+              ends=['not-a-knot', {'derivative': 1, 'value': [0.0, 0.0]}])
+natural_scipy('natural per-end 3D 6 points ((1, a), (2, b))', P3, K6,
+              ends=[{'derivative': 1, 'value': START3}, {'derivative': 2, 'value': END3}])
+
+# Local rules with one natural and one clamped end: splines takes endconditions=(start, end), each 'natural' or a
+# tangent.
+catmull_rom('catmull-rom per-end 2D (natural, tangent)', P2, knots=K7, ends=['natural', END2])
+catmull_rom('catmull-rom per-end 3D (tangent, natural)', P3, alpha=0.5, ends=[START3, 'natural'])
+kochanek_bartels('kochanek-bartels per-end 2D (tangent, natural)', P2, tension=0.2, continuity=-0.3, bias=0.1,
+                 knots=K7, ends=[START2, 'natural'])
+
 names = [c['name'] for c in CASES]
 assert len(names) == len(set(names)), 'case names must be unique'
 
@@ -375,6 +431,36 @@ doc = {
     },
     'cases': CASES,
 }
+
+# --append keeps the cases already in the fixture verbatim and appends the new ones (by name). splines evaluates
+# through NumPy matrix products whose last bit depends on the machine's SIMD kernels (AVX-512 or not), so a full
+# regeneration elsewhere moves some splines cases by an ulp; appending keeps the committed cases bit-identical. The
+# regenerated values of the kept cases are checked against the committed ones (1e-14 of the case scale, ~45 ulps; 1.4e-15 observed).
+if '--append' in sys.argv[1:]:
+    with open(OUT, encoding='utf-8') as f:
+        old = json.load(f)
+    kept = {c['name']: c for c in old['cases']}
+    worst = 0.0
+    for c in CASES:
+        k = kept.get(c['name'])
+        if k is None:
+            continue
+        for key in ('values', 'd1', 'd2', 'd3'):
+            s = max([1.0] + [abs(x) for row in k[key] for x in row])
+            for r0, r1 in zip(k[key], c[key]):
+                for x0, x1 in zip(r0, r1):
+                    worst = max(worst, abs(x0 - x1) / s)
+    assert worst <= 1e-14, f'a kept case moved by {worst} of its scale: more than rounding (SIMD) differences'
+    new = [c for c in CASES if c['name'] not in kept]
+    old['cases'] = old['cases'] + new
+    old['provenance'].setdefault('appended', []).append({
+        'cases': len(new),
+        'date': doc['provenance']['date'],
+        'platform': doc['provenance']['platform'],
+        'kept cases regenerated within': worst,
+    })
+    doc = old
+    print(f'kept {len(kept)} cases (regenerated within {worst:.2e} of their scale), appended {len(new)}', file=sys.stderr)
 
 os.makedirs(os.path.dirname(OUT), exist_ok=True)
 with open(OUT, 'w', encoding='utf-8') as f:

@@ -8,10 +8,24 @@ import { nextIndex } from '../base/cyclic.ts';
 import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from '../base/validate.ts';
 import { norm } from '../math/vector.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './index.ts';
-import type { ResolvedEnds, Tangents } from './types.ts';
+import type { EndCondition, ResolvedEnds, Tangents } from './types.ts';
 
-/** An end condition: natural (second derivative zero), closed, not-a-knot (natural method), or clamped tangents. */
-export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [ArrayLike<number>, ArrayLike<number>];
+/**
+ * The condition at one end, as SciPy's `CubicSpline(bc_type=(start, end))` takes it: a tangent vector dP/du (SciPy
+ * `(1, value)`), `'natural'` (x″ = 0), `'not-a-knot'` (the natural method only), or `{ derivative: 1 | 2, value }`
+ * with a vector of the spline's dimension (SciPy `(1, value)` or `(2, value)`, per unit of u).
+ */
+export type EndSpec =
+  | ArrayLike<number>
+  | 'natural'
+  | 'not-a-knot'
+  | { readonly derivative: 1 | 2; readonly value: ArrayLike<number> };
+
+/**
+ * End conditions: natural (second derivative zero), closed, not-a-knot (natural method), or one condition per end,
+ * `[start, end]` ({@link EndSpec}; two tangent vectors are the clamped ends).
+ */
+export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [EndSpec, EndSpec];
 
 /** Options of `HermiteSpline.interpolate`. See docs/design.md §4 and docs/formulas.md for each rule. */
 export interface InterpolateOptions {
@@ -72,6 +86,39 @@ export function alphaKnots(points: Float64Array, dimension: number, alpha: numbe
   return knots;
 }
 
+/** A tangent vector end (not a string and not a `{ derivative, value }` object). */
+function isTangent(v: unknown): boolean {
+  return typeof v === 'object' && v !== null && typeof (v as { length?: unknown }).length === 'number';
+}
+
+function clampedEnds(start: EndCondition, end: EndCondition): ResolvedEnds {
+  return {
+    kind: 'clamped',
+    start: (start as { value: Float64Array }).value,
+    end: (end as { value: Float64Array }).value,
+  };
+}
+
+const END_SPEC_KEYS = ['derivative', 'value'];
+
+/** Reads one end of `ends: [start, end]` ({@link EndSpec}). */
+function readEndSpec(v: unknown, name: string, dimension: number): EndCondition {
+  if (v === 'natural') return { kind: 'natural' };
+  if (v === 'not-a-knot') return { kind: 'not-a-knot' };
+  if (isTangent(v)) return { kind: 'derivative', order: 1, value: readVector(v, name, dimension) };
+  if (typeof v === 'object' && v !== null) {
+    knownKeys(v, name, END_SPEC_KEYS);
+    const { derivative, value } = v as { derivative?: unknown; value?: unknown };
+    if (derivative !== 1 && derivative !== 2) {
+      throw new RangeError(`${name}.derivative must be 1 or 2, got ${describe(derivative)}`);
+    }
+    return { kind: 'derivative', order: derivative, value: readVector(value, `${name}.value`, dimension) };
+  }
+  throw new RangeError(
+    `${name} must be a tangent vector, 'natural', 'not-a-knot' or { derivative: 1 | 2, value }, got ${describe(v)}`,
+  );
+}
+
 /** Validates the options, computes the knots and runs the tangent rule. */
 export function interpolateData(points: ArrayLike<ArrayLike<number>>, options: InterpolateOptions = {}): Interpolated {
   if (options === null || typeof options !== 'object') {
@@ -110,18 +157,25 @@ export function interpolateData(points: ArrayLike<ArrayLike<number>>, options: I
     if (e === 'natural') ends = { kind: 'natural' };
     else if (e === 'not-a-knot') ends = { kind: 'not-a-knot' };
     else if (typeof e === 'object' && e !== null && (e as ArrayLike<unknown>).length === 2) {
-      const pair = e as readonly [ArrayLike<number>, ArrayLike<number>];
-      ends = {
-        kind: 'clamped',
-        start: readVector(pair[0], 'options.ends[0]', dimension),
-        end: readVector(pair[1], 'options.ends[1]', dimension),
-      };
+      const pair = e as readonly [unknown, unknown];
+      const start = readEndSpec(pair[0], 'options.ends[0]', dimension);
+      const end = readEndSpec(pair[1], 'options.ends[1]', dimension);
+      ends = isTangent(pair[0]) && isTangent(pair[1]) ? clampedEnds(start, end) : { kind: 'per-end', start, end };
     } else {
       throw new RangeError(
-        `options.ends must be 'natural', 'closed', 'not-a-knot' or [startTangent, endTangent], got ${describe(e)}`,
+        `options.ends must be 'natural', 'closed', 'not-a-knot' or [start, end] (each a tangent, 'natural', 'not-a-knot' or { derivative, value }), got ${describe(e)}`,
       );
     }
-    if (!rule.ends.includes(ends.kind)) {
+    if (ends.kind === 'per-end') {
+      for (const [i, c] of [ends.start, ends.end].entries()) {
+        const needs = c.kind === 'derivative' ? (c.order === 1 ? 'clamped' : 'natural') : c.kind;
+        if (!rule.ends.includes(needs)) {
+          throw new RangeError(
+            `options.ends[${i}] = ${describe((e as readonly unknown[])[i])} is not supported by method '${method}'`,
+          );
+        }
+      }
+    } else if (!rule.ends.includes(ends.kind)) {
       throw new RangeError(`options.ends = ${describe(e)} is not supported by method '${method}'`);
     }
   }

@@ -8,7 +8,7 @@
 import { nextIndex, previousIndex } from '../base/cyclic.ts';
 import { describe, oneOf } from '../base/validate.ts';
 import { fillLocalEnds } from './ends.ts';
-import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
+import type { EndCondition, ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /** What the kernel reads of a rule: its name, the fewest points open and closed, and the ends it supports. */
 export type RuleShape = Pick<TangentRule, 'method' | 'minPoints' | 'minPointsClosed' | 'ends'>;
@@ -46,11 +46,28 @@ export function checkProblem(problem: TangentProblem, rule: RuleShape): void {
     }
   }
   if (closed) return;
+  if (ends.kind === 'per-end') {
+    checkEndCondition(ends.start, 'start', d, rule);
+    checkEndCondition(ends.end, 'end', d, rule);
+    return;
+  }
   oneOf(ends.kind, `ends for method '${method}'`, rule.ends);
   if (ends.kind === 'clamped') {
     for (const [name, v] of [['start', ends.start] as const, ['end', ends.end] as const]) {
       if (v.length !== d) throw new RangeError(`ends ${name} tangent must have ${d} coordinates, got ${v.length}`);
     }
+  }
+}
+
+/** One end of `'per-end'` ends: a kind the rule supports (see `TangentRule.ends`), a value of the spline's dimension. */
+function checkEndCondition(c: EndCondition, name: 'start' | 'end', d: number, rule: RuleShape): void {
+  const needs = c.kind === 'derivative' ? (c.order === 1 ? 'clamped' : 'natural') : c.kind;
+  if (!rule.ends.includes(needs)) {
+    const what = c.kind === 'derivative' ? `{ derivative: ${c.order} }` : `'${c.kind}'`;
+    throw new RangeError(`ends ${name} = ${what} is not supported by method '${rule.method}'`);
+  }
+  if (c.kind === 'derivative' && c.value.length !== d) {
+    throw new RangeError(`ends ${name} derivative must have ${d} coordinates, got ${c.value.length}`);
   }
 }
 

@@ -3,12 +3,16 @@
  *
  * With h_i = u_{i+1} − u_i and chord slopes δ_i = (x_{i+1} − x_i)/h_i, C2 continuity at an interior knot i is
  *   h_i·m_{i−1} + 2(h_{i−1} + h_i)·m_i + h_{i−1}·m_{i+1} = 3(h_i·δ_{i−1} + h_{i−1}·δ_i),
- * a tridiagonal system solved once for all coordinates by `math/tridiagonal.ts`. End rows (open splines):
+ * a tridiagonal system solved once for all coordinates by `math/tridiagonal.ts`. End rows (open splines), one
+ * condition per end as SciPy's `bc_type=(start, end)` (`ends.ts` `writeEndRow`):
  * - natural (x″ = 0; also the default): 2h₀·m₀ + h₀·m₁ = 3(x₁ − x₀), h·m_{n−2} + 2h·m_{n−1} = 3(x_{n−1} − x_{n−2});
- * - clamped: m₀ and m_{n−1} given;
+ * - second derivative s (`{ derivative: 2, value: s }`, SciPy `(2, s)`): the natural row with − ½·s·h₀² on the
+ *   right at the start and + ½·s·h² at the end;
+ * - clamped (a tangent vector or `{ derivative: 1, value }`, SciPy `(1, a)`): m₀ (or m_{n−1}) given;
  * - not-a-knot (x‴ continuous at knots 1 and n−2), with d = u₂ − u₀:
- *   h₁·m₀ + d·m₁ = ((h₀ + 2d)·h₁·δ₀ + h₀²·δ₁)/d, mirrored at the end. As in SciPy, two points give the straight
- *   line (m = δ₀) and three points give the parabola through them (m₀ + m₁ = 2δ₀, m₁ + m₂ = 2δ₁).
+ *   h₁·m₀ + d·m₁ = ((h₀ + 2d)·h₁·δ₀ + h₀²·δ₁)/d, mirrored at the end. As in SciPy, a not-a-knot end of two points
+ *   is m = δ₀, and three points with not-a-knot at both ends give the parabola through them (m₀ + m₁ = 2δ₀,
+ *   m₁ + m₂ = 2δ₁).
  * Closed splines are periodic: the same row for every knot with indices mod n (h_{−1} = u_n − u_{n−1}, δ_{−1} the
  * chord from point n−1 back to point 0), a cyclic tridiagonal system. This equals SciPy's `bc_type='periodic'` on
  * the points with point 0 appended at knot u_n, including SciPy's 3-sample case (our n = 2).
@@ -18,8 +22,9 @@
  */
 
 import { solveCyclicTridiagonal, solveTridiagonal } from '../math/tridiagonal.ts';
+import { endConditions, writeEndRow } from './ends.ts';
 import { checkProblem, chords, eachInteriorKnot } from './kernel.ts';
-import type { ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
+import type { EndCondition, ResolvedEnds, TangentProblem, TangentRule, Tangents } from './types.ts';
 
 const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'clamped', 'not-a-knot'];
 
@@ -27,13 +32,14 @@ const NATURAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'cl
  * Computes the C2 spline's tangents dP/du (per unit of the knot parameter), coordinate by coordinate.
  *
  * Formula: the tridiagonal system in this module's header (docs/formulas.md F11). Ends: `'default'` and `'natural'` give
- * x″ = 0, `'clamped'` the given vectors, `'not-a-knot'` SciPy's not-a-knot; `closed` gives periodic ends.
+ * x″ = 0, `'clamped'` the given vectors, `'not-a-knot'` SciPy's not-a-knot, `'per-end'` one of these or a given
+ * second derivative at each end (SciPy's `bc_type=(start, end)`); `closed` gives periodic ends.
  *
  * @param problem n ≥ 2 points (open or closed), strictly increasing knots (n, or n + 1 when closed), any dimension.
  * @returns C1 tangents: `inTangents` and `outTangents` are the same `Float64Array` of n·dimension values.
  * @throws RangeError for fewer than 2 points, wrong array lengths, non-increasing knots or an end kind other than the
- *   four above (`kernel.ts` `checkProblem`).
- * Degenerate input: two points give the straight chord (any open end but clamped); a closed pair gives the C2 loop
+ *   five above (`kernel.ts` `checkProblem`).
+ * Degenerate input: two points give the straight chord when neither end gives a derivative; a closed pair gives the C2 loop
  * m = (h₀δ₁ + h₁δ₀)/(h₀ + h₁) at both knots. Coincident points are fine (the knots, not the points, must differ).
  * Cost O(n·dimension); the system is strictly diagonally dominant (natural, clamped, periodic) or has positive
  * pivots (not-a-knot). Against exact rational solves (spacing ratios ≤ 60) the error was ≤ 2e-15 relative, ≤ 7e-14
@@ -69,7 +75,11 @@ export function naturalTangents(problem: TangentProblem): Tangents {
   return { inTangents: m, outTangents: m };
 }
 
-/** Writes rows 0 and n−1 of the open system (SciPy's `bc_type` handling, including its n = 2 and n = 3 cases). */
+/**
+ * Writes rows 0 and n−1 of the open system (SciPy's `bc_type` handling per end, including its n = 2 and n = 3
+ * cases): with two points a not-a-knot end becomes m = δ₀ (SciPy's `(1, slope[0])`); with three points and
+ * not-a-knot at both ends, the parabola through them.
+ */
 function openEndRows(
   problem: TangentProblem,
   h: Float64Array,
@@ -79,49 +89,24 @@ function openEndRows(
   upper: Float64Array,
   rhs: Float64Array,
 ): void {
-  const { dimension: d, count: n, points, ends } = problem;
+  const { dimension: d, count: n } = problem;
   const e = n - 1;
-  const kind = ends.kind;
-  if (kind === 'clamped' || (kind === 'not-a-knot' && n === 2)) {
-    diag[0] = diag[e] = 1;
-    upper[0] = lower[e] = 0;
-    for (let k = 0; k < d; k++) {
-      rhs[k] = ends.kind === 'clamped' ? ends.start[k]! : slope[k]!;
-      rhs[e * d + k] = ends.kind === 'clamped' ? ends.end[k]! : slope[k]!;
-    }
-  } else if (kind === 'not-a-knot' && n === 3) {
+  let [start, end] = endConditions(problem.ends);
+  if (n === 3 && start.kind === 'not-a-knot' && end.kind === 'not-a-knot') {
     diag[0] = upper[0] = lower[e] = diag[e] = 1;
     for (let k = 0; k < d; k++) {
       rhs[k] = 2 * slope[k]!;
       rhs[e * d + k] = 2 * slope[d + k]!;
     }
-  } else if (kind === 'not-a-knot') {
-    const h0 = h[0]!;
-    const h1 = h[1]!;
-    const ds = h0 + h1;
-    const hl = h[e - 1]!;
-    const hm = h[e - 2]!;
-    const de = hm + hl;
-    diag[0] = h1;
-    upper[0] = ds;
-    diag[e] = hm;
-    lower[e] = de;
-    for (let k = 0; k < d; k++) {
-      rhs[k] = ((h0 + 2 * ds) * h1 * slope[k]! + h0 * h0 * slope[d + k]!) / ds;
-      rhs[e * d + k] = (hl * hl * slope[(e - 2) * d + k]! + (2 * de + hl) * hm * slope[(e - 1) * d + k]!) / de;
-    }
-  } else {
-    const h0 = h[0]!;
-    const hl = h[e - 1]!;
-    diag[0] = 2 * h0;
-    upper[0] = h0;
-    diag[e] = 2 * hl;
-    lower[e] = hl;
-    for (let k = 0; k < d; k++) {
-      rhs[k] = 3 * (points[d + k]! - points[k]!);
-      rhs[e * d + k] = 3 * (points[e * d + k]! - points[(e - 1) * d + k]!);
-    }
+    return;
   }
+  if (n === 2) {
+    const chord: EndCondition = { kind: 'derivative', order: 1, value: slope.subarray(0, d) };
+    if (start.kind === 'not-a-knot') start = chord;
+    if (end.kind === 'not-a-knot') end = chord;
+  }
+  writeEndRow(problem, true, start, h, slope, lower, diag, upper, rhs);
+  writeEndRow(problem, false, end, h, slope, lower, diag, upper, rhs);
 }
 
 /**

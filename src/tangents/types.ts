@@ -24,8 +24,28 @@ export interface ClampedEnds {
   readonly end: Float64Array;
 }
 
+/**
+ * The condition at one end of an open spline, as SciPy's `CubicSpline(bc_type=(start, end))` takes it per end:
+ * x″ = 0 (`'natural'`, SciPy's `(2, 0)`), x‴ continuous across the second (second-to-last) knot (`'not-a-knot'`, the
+ * natural rule only), or a given first or second derivative (`(1, value)`, `(2, value)`), per unit of u.
+ */
+export type EndCondition =
+  | { readonly kind: 'natural' }
+  | { readonly kind: 'not-a-knot' }
+  | { readonly kind: 'derivative'; readonly order: 1 | 2; readonly value: Float64Array };
+
+/** A condition per end (`ends: [start, end]` with at least one end that is not a tangent vector). */
+export interface PerEnds {
+  /** Always `'per-end'`. */
+  readonly kind: 'per-end';
+  /** The condition at the first knot. */
+  readonly start: EndCondition;
+  /** The condition at the last knot. */
+  readonly end: EndCondition;
+}
+
 /** End conditions after parsing: what the `ends` option asked for. */
-export type ResolvedEnds = PlainEnds | ClampedEnds;
+export type ResolvedEnds = PlainEnds | ClampedEnds | PerEnds;
 
 /** The geometry a tangent rule works on. All arrays are flat and point-major. */
 export interface TangentProblem {
@@ -61,7 +81,11 @@ export interface TangentRule {
   readonly minPointsClosed: number;
   /** Rule-specific option keys, beyond the common `method`, `knots`, `alpha`, `ends` and `closed`. */
   readonly options: readonly string[];
-  /** The `ends` kinds the rule supports (`'default'` always). */
+  /**
+   * The `ends` kinds the rule supports (`'default'` always). `'per-end'` conditions are accepted when each end's kind
+   * is: `'natural'` and `{ derivative: 2 }` need `'natural'`, `{ derivative: 1 }` needs `'clamped'`, `'not-a-knot'`
+   * needs `'not-a-knot'` (`kernel.ts` `checkProblem`).
+   */
   readonly ends: readonly ResolvedEnds['kind'][];
   /**
    * Computes the tangents. `options` holds the caller's raw options; the rule validates its own keys and throws

@@ -40,6 +40,43 @@ describe.each(LOCAL_RULES)('$name', (rule) => {
     );
   });
 
+  it('per-end conditions (issue 15 item 4): a given x″, a tangent or x″ = 0 at each end, two points included', () => {
+    fc.assert(
+      fc.property(openCase, (c) => {
+        const d = c.points[0]!.length;
+        const s2 = Float64Array.from({ length: d }, (_, k) => 1.5 - k);
+        const tan = Float64Array.from({ length: d }, (_, k) => 0.5 + k);
+        const forms = [
+          { kind: 'derivative', order: 2, value: s2 },
+          { kind: 'derivative', order: 1, value: tan },
+          { kind: 'natural' },
+        ] as const;
+        for (const start of forms) {
+          for (const end of forms) {
+            const p = problemOf(c, { kind: 'per-end', start, end });
+            const t = rule.compute(p, c.params);
+            for (const [atStart, cond] of [
+              [true, start],
+              [false, end],
+            ] as const) {
+              const i = atStart ? 0 : (p.count - 1) * d;
+              if (cond.kind === 'derivative' && cond.order === 1) {
+                expect(Array.from(t.outTangents.subarray(i, i + d))).toEqual(Array.from(tan));
+                expect(Array.from(t.inTangents.subarray(i, i + d))).toEqual(Array.from(tan));
+                continue;
+              }
+              const { value, scale } = endSecondDerivative(p, t, atStart);
+              const want = cond.kind === 'natural' ? Array(d).fill(0) : Array.from(s2);
+              // As the natural-ends property above, plus the given x″ (≤ 2.5) in the scale: 1e-14·scale.
+              assertVectorClose(value, want, { abs: 1e-14 * (scale + 3) }, `${cond.kind} ${atStart}`);
+            }
+          }
+        }
+      }),
+      fcParams(),
+    );
+  });
+
   it('natural ends on a hand example: the start uses the in-tangent of knot 1, the finish the out-tangent of n−2', () => {
     const p = makeProblem(
       [

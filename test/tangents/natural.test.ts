@@ -1,5 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
+import { HermiteSpline, type InterpolateOptions } from '../../src/index.ts';
 import { naturalRule, naturalTangents } from '../../src/tangents/natural.ts';
 import type { ResolvedEnds, TangentProblem, Tangents } from '../../src/tangents/types.ts';
 import { assertClose, assertVectorClose } from '../support/assert.ts';
@@ -11,7 +12,13 @@ function problem(points: number[][], knots: number[], ends: ResolvedEnds = { kin
 }
 
 /** A random problem: n points in [−10, 10]^d, knot spacings in [0.2, 2] from a random origin. */
-function randomProblem(r: Rng, n: number, d: number, ends: ResolvedEnds['kind'], closed = false): TangentProblem {
+function randomProblem(
+  r: Rng,
+  n: number,
+  d: number,
+  ends: Exclude<ResolvedEnds['kind'], 'per-end'>,
+  closed = false,
+): TangentProblem {
   const knots = [r.uniform(-5, 5)];
   for (let i = 0; i < (closed ? n : n - 1); i++) knots.push(knots[i]! + r.uniform(0.2, 2));
   const vec = () => Float64Array.from({ length: d }, () => r.uniform(-3, 3));
@@ -304,5 +311,37 @@ describe('naturalTangents: degenerate input and errors', () => {
     expect([...naturalRule.ends].sort()).toEqual(['clamped', 'default', 'natural', 'not-a-knot']);
     const p = problem([[0], [2], [1], [4]], [0, 1, 3, 3.5]);
     expect(naturalRule.tangents(p, {}).outTangents).toEqual(naturalTangents(p).outTangents);
+  });
+});
+
+describe("ends: [start, end] per end (SciPy's bc_type per end; issue 15 item 4)", () => {
+  const pts = [[0], [2], [1], [4], [0]];
+  test('a second-derivative end gives that x″ exactly up to rounding, with not-a-knot at the other end', () => {
+    const s = HermiteSpline.interpolate(pts, {
+      method: 'natural',
+      knots: [0, 1, 3, 3.5, 6],
+      ends: ['not-a-knot', { derivative: 2, value: [0.75] }],
+    });
+    // x″ at u = 6 from the segment's cubic: a few ulps of the data scale (≤ 10 after the h⁻² factors); 1e-12.
+    assertClose(s.derivative(6, 2)[0]!, 0.75, { abs: 1e-12 }, "x''(6)");
+    // not-a-knot: x‴ equal on the first two segments.
+    assertClose(s.derivative(0.5, 3)[0]!, s.derivative(2, 3)[0]!, { abs: 1e-12 }, "x'''");
+  });
+
+  test.each([
+    [
+      ['not-a-knot', [1]],
+      'catmull-rom',
+      /^options\.ends\[0\] = "not-a-knot" is not supported by method 'catmull-rom'$/,
+    ],
+    [[{ derivative: 3, value: [1] }, 'natural'], 'natural', /^options\.ends\[0\]\.derivative must be 1 or 2, got 3$/],
+    [['natural', { derivative: 2, value: [1, 2] }], 'natural', /^options\.ends\[1\]\.value must have 1 coordinates/],
+    [['natural', { derivative: 2, value: [1], extra: 0 }], 'natural', /options\.ends\[1\].*extra/],
+    [['clamped', 'natural'], 'natural', /^options\.ends\[0\] must be a tangent vector, 'natural', 'not-a-knot'/],
+    [[[Number.NaN], 'natural'], 'natural', /options\.ends\[0\]\[0\]/],
+  ] as const)('rejects %j for %s', (ends, method, message) => {
+    expect(() =>
+      HermiteSpline.interpolate(pts, { method, ends: ends as unknown as InterpolateOptions['ends'] }),
+    ).toThrow(message);
   });
 });
