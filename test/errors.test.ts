@@ -212,7 +212,7 @@ describe('options', () => {
     expectError(
       () => HermiteSpline.interpolate(P, { ends: 'periodic' as never }),
       RangeError,
-      /options\.ends must be 'natural', 'closed', 'not-a-knot' or \[start, end\] \(each a tangent, 'natural', 'not-a-knot' or \{ derivative, value \}\), got "periodic"/,
+      /options\.ends must be 'natural', 'closed', 'not-a-knot', 'reflect', 'duplicate' or \[start, end\] \(each a tangent, 'natural', 'not-a-knot' or \{ derivative, value \}\), got "periodic"/,
     );
   });
   test('not-a-knot is only for the natural method', () => {

@@ -12,7 +12,7 @@
  * @module
  */
 import { numberInRange, readPerPoint } from '../base/validate.ts';
-import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
+import { type KnotWeights, localTangents, THREE_POINT_ENDS } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /**
@@ -87,7 +87,7 @@ export const cardinalRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: ['tension'],
-  ends: LOCAL_ENDS,
+  ends: THREE_POINT_ENDS,
   tangents: (problem, options) =>
     cardinalTangents(problem, perPointOption(options, 'tension', problem.count, -Infinity, Infinity)),
 };

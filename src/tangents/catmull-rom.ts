@@ -11,7 +11,7 @@
  * (x_{i+1} − x_{i−1})/2. Source: Catmull & Rom 1974; Barry & Goldman, SIGGRAPH 1988, doi 10.1145/54852.378511.
  * @module
  */
-import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
+import { type KnotWeights, localTangents, THREE_POINT_ENDS } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 const catmullRomWeights: KnotWeights = (_i, hPrev, hNext, w) => {
@@ -53,6 +53,6 @@ export const catmullRomRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: [],
-  ends: LOCAL_ENDS,
+  ends: THREE_POINT_ENDS,
   tangents: (problem) => catmullRomTangents(problem),
 };

@@ -178,6 +178,8 @@ export function fillLocalEnds(
 ): void {
   const { dimension: d, count: n, points, knots, ends } = problem;
   const last = (n - 1) * d;
+  // Phantom-point ends are the rule's own formula at the end knots, written by `kernel.ts` `localTangents`.
+  if (ends.kind === 'reflect' || ends.kind === 'duplicate') return;
   if (ends.kind === 'per-end') {
     const both = endConditions(ends);
     if (n === 2) {

@@ -16,7 +16,7 @@
  * (x_{i+1} − x_{i−1})/(u_{i+1} − u_{i−1}) = (h_{i−1}·v_{i−1} + h_i·v_i)/(h_{i−1} + h_i).
  * @module
  */
-import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
+import { type KnotWeights, localTangents, THREE_POINT_ENDS } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 const meanWeights: KnotWeights = (_i, _hPrev, _hNext, w) => {
@@ -58,6 +58,6 @@ export const finiteDifferenceRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: [],
-  ends: LOCAL_ENDS,
+  ends: THREE_POINT_ENDS,
   tangents: (problem) => finiteDifferenceTangents(problem),
 };

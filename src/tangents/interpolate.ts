@@ -22,10 +22,12 @@ export type EndSpec =
   | { readonly derivative: 1 | 2; readonly value: ArrayLike<number> };
 
 /**
- * End conditions: natural (second derivative zero), closed, not-a-knot (natural method), or one condition per end,
- * `[start, end]` ({@link EndSpec}; two tangent vectors are the clamped ends).
+ * End conditions: natural (second derivative zero), closed, not-a-knot (natural method), the peers' phantom points
+ * (`'reflect'`: p₋₁ = 2p₀ − p₁ as three.js; `'duplicate'`: p₋₁ = p₀ as d3-shape and paper.js; the three-point rules
+ * catmull-rom, cardinal, kochanek-bartels and finite-difference), or one condition per end, `[start, end]`
+ * ({@link EndSpec}; two tangent vectors are the clamped ends).
  */
-export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [EndSpec, EndSpec];
+export type Ends = 'natural' | 'closed' | 'not-a-knot' | 'reflect' | 'duplicate' | readonly [EndSpec, EndSpec];
 
 /** Options of `HermiteSpline.interpolate`. See docs/design.md §4 and docs/formulas.md for each rule. */
 export interface InterpolateOptions {
@@ -156,6 +158,7 @@ export function interpolateData(points: ArrayLike<ArrayLike<number>>, options: I
   if (!closed && e !== undefined) {
     if (e === 'natural') ends = { kind: 'natural' };
     else if (e === 'not-a-knot') ends = { kind: 'not-a-knot' };
+    else if (e === 'reflect' || e === 'duplicate') ends = { kind: e, alpha: options.alpha ?? 0 };
     else if (typeof e === 'object' && e !== null && (e as ArrayLike<unknown>).length === 2) {
       const pair = e as readonly [unknown, unknown];
       const start = readEndSpec(pair[0], 'options.ends[0]', dimension);
@@ -163,7 +166,7 @@ export function interpolateData(points: ArrayLike<ArrayLike<number>>, options: I
       ends = isTangent(pair[0]) && isTangent(pair[1]) ? clampedEnds(start, end) : { kind: 'per-end', start, end };
     } else {
       throw new RangeError(
-        `options.ends must be 'natural', 'closed', 'not-a-knot' or [start, end] (each a tangent, 'natural', 'not-a-knot' or { derivative, value }), got ${describe(e)}`,
+        `options.ends must be 'natural', 'closed', 'not-a-knot', 'reflect', 'duplicate' or [start, end] (each a tangent, 'natural', 'not-a-knot' or { derivative, value }), got ${describe(e)}`,
       );
     }
     if (ends.kind === 'per-end') {

@@ -16,6 +16,9 @@ export type RuleShape = Pick<TangentRule, 'method' | 'minPoints' | 'minPointsClo
 /** The ends of every rule but natural: the rule's own default, natural (x″ = 0) and clamped. */
 export const LOCAL_ENDS: readonly ResolvedEnds['kind'][] = ['default', 'natural', 'clamped'];
 
+/** The ends of the three-point rules ({@link localTangents}): {@link LOCAL_ENDS} and the phantom-point ends. */
+export const THREE_POINT_ENDS: readonly ResolvedEnds['kind'][] = [...LOCAL_ENDS, 'reflect', 'duplicate'];
+
 /**
  * Checks a problem against a rule: dimension an integer ≥ 1, at least `minPoints` points (`minPointsClosed` when
  * closed), `points` and `knots` of the right lengths, finite strictly increasing knots, and on an open spline an
@@ -151,7 +154,9 @@ export type KnotWeights = (i: number, hPrev: number, hNext: number, w: Float64Ar
 /**
  * The kernel of the three-point rules (catmull-rom, cardinal, kochanek-bartels, finite-difference): at every knot of
  * {@link eachInteriorKnot}, `out_i` and `in_i` from the two chord velocities around it with the rule's
- * {@link KnotWeights}; the open ends natural or clamped ({@link ruleTangents}).
+ * {@link KnotWeights}; the open ends natural or clamped ({@link ruleTangents}), or with `'reflect'`/`'duplicate'` the
+ * same weights at the end knots with a phantom chord beyond them (`types.ts` `PhantomEnds`; the end knot's
+ * outgoing weights at the start, its incoming ones at the finish, and in = out there).
  * @param c1 true when `in_i = out_i` (only `w[0]`, `w[1]` are read, and both results are the same array).
  * @example
  * localTangents(problem, finiteDifferenceRule, (_i, _hp, _hn, w) => { w[0] = w[1] = 0.5; }, true);
@@ -169,5 +174,24 @@ export function localTangents(problem: TangentProblem, rule: RuleShape, weights:
         if (!c1) inTangents[i * d + k] = w[2]! * vPrev + w[3]! * vNext;
       }
     });
+    const ends = problem.ends;
+    if (problem.closed || (ends.kind !== 'reflect' && ends.kind !== 'duplicate')) return;
+    // Phantom ends (types.ts PhantomEnds): the rule's formula at knots 0 and n − 1 with a phantom chord beyond.
+    const n = problem.count;
+    const reflect = ends.kind === 'reflect';
+    const first = h[0]!;
+    const last = h[n - 2]!;
+    const hPhantom = (hEnd: number) => (reflect || ends.alpha === 0 ? hEnd : 0);
+    weights(0, hPhantom(first), first, w);
+    for (let k = 0; k < d; k++) {
+      const v = slope[k]!;
+      outTangents[k] = inTangents[k] = w[0]! * (reflect ? v : 0) + w[1]! * v;
+    }
+    weights(n - 1, last, hPhantom(last), w);
+    const e = (n - 1) * d;
+    for (let k = 0; k < d; k++) {
+      const v = slope[(n - 2) * d + k]!;
+      inTangents[e + k] = outTangents[e + k] = (c1 ? w[0]! : w[2]!) * v + (c1 ? w[1]! : w[3]!) * (reflect ? v : 0);
+    }
   });
 }

@@ -15,7 +15,7 @@
  * @module
  */
 import { checkPerPoint, perPointOption } from './cardinal.ts';
-import { type KnotWeights, LOCAL_ENDS, localTangents } from './kernel.ts';
+import { type KnotWeights, localTangents, THREE_POINT_ENDS } from './kernel.ts';
 import type { TangentProblem, TangentRule, Tangents } from './types.ts';
 
 /**
@@ -80,7 +80,7 @@ export const kochanekBartelsRule: TangentRule = {
   minPoints: 2,
   minPointsClosed: 3,
   options: ['tension', 'continuity', 'bias'],
-  ends: LOCAL_ENDS,
+  ends: THREE_POINT_ENDS,
   tangents: (problem, options) =>
     kochanekBartelsTangents(
       problem,

@@ -14,6 +14,20 @@ export interface PlainEnds {
   readonly kind: 'default' | 'natural' | 'not-a-knot';
 }
 
+/**
+ * Phantom-point ends of the three-point rules (catmull-rom, cardinal, kochanek-bartels, finite-difference): the end
+ * knot gets the rule's own formula with a phantom neighbour p₋₁ beyond it (and p_n at the other end).
+ * `'reflect'`: p₋₁ = 2p₀ − p₁ across a mirrored interval h₋₁ = h₀ (three.js `CatmullRomCurve3`), so its chord velocity
+ * is v₀. `'duplicate'`: p₋₁ = p₀ (d3-shape `curveCatmullRom`, paper.js `smooth('catmull-rom')`): a zero chord
+ * velocity across h₋₁ = |p₀ − p₋₁|^α = 0 when α > 0, and across h₋₁ = h₀ when α = 0 or the knots are given.
+ */
+export interface PhantomEnds {
+  /** `'reflect'` or `'duplicate'`. */
+  readonly kind: 'reflect' | 'duplicate';
+  /** The α the knots came from (0 for uniform or given knots). */
+  readonly alpha: number;
+}
+
 /** Clamped ends: the end tangents dP/du are given. */
 export interface ClampedEnds {
   /** Always `'clamped'`. */
@@ -45,7 +59,7 @@ export interface PerEnds {
 }
 
 /** End conditions after parsing: what the `ends` option asked for. */
-export type ResolvedEnds = PlainEnds | ClampedEnds | PerEnds;
+export type ResolvedEnds = PlainEnds | ClampedEnds | PerEnds | PhantomEnds;
 
 /** The geometry a tangent rule works on. All arrays are flat and point-major. */
 export interface TangentProblem {

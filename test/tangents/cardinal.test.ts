@@ -102,7 +102,7 @@ describe('cardinalRule', () => {
     expect(cardinalRule.options).toEqual(['tension']);
     expect(cardinalRule.minPoints).toBe(2);
     expect(cardinalRule.minPointsClosed).toBe(3);
-    expect(cardinalRule.ends).toEqual(['default', 'natural', 'clamped']);
+    expect(cardinalRule.ends).toEqual(['default', 'natural', 'clamped', 'reflect', 'duplicate']);
   });
 
   it('reads tension as one number, one per point, or absent (0)', () => {

@@ -142,7 +142,7 @@ describe('catmullRomRule', () => {
     expect(catmullRomRule.minPoints).toBe(2);
     expect(catmullRomRule.minPointsClosed).toBe(3);
     expect(catmullRomRule.options).toEqual([]);
-    expect(catmullRomRule.ends).toEqual(['default', 'natural', 'clamped']);
+    expect(catmullRomRule.ends).toEqual(['default', 'natural', 'clamped', 'reflect', 'duplicate']);
     const p = makeProblem([[0], [1], [5]], [0, 1, 3]);
     expect(catmullRomRule.tangents(p, {}).outTangents).toEqual(catmullRomTangents(p).outTangents);
   });

@@ -93,7 +93,7 @@ describe('finiteDifferenceTangents', () => {
     expect(finiteDifferenceRule.options).toEqual([]);
     expect(finiteDifferenceRule.minPoints).toBe(2);
     expect(finiteDifferenceRule.minPointsClosed).toBe(3);
-    expect(finiteDifferenceRule.ends).toEqual(['default', 'natural', 'clamped']);
+    expect(finiteDifferenceRule.ends).toEqual(['default', 'natural', 'clamped', 'reflect', 'duplicate']);
     const p = makeProblem([[0], [1], [5]], [0, 1, 3]);
     expect(finiteDifferenceRule.tangents(p, {}).outTangents).toEqual(finiteDifferenceTangents(p).outTangents);
   });

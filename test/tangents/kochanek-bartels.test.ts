@@ -192,7 +192,7 @@ describe('kochanekBartelsRule', () => {
     expect(kochanekBartelsRule.options).toEqual(['tension', 'continuity', 'bias']);
     expect(kochanekBartelsRule.minPoints).toBe(2);
     expect(kochanekBartelsRule.minPointsClosed).toBe(3);
-    expect(kochanekBartelsRule.ends).toEqual(['default', 'natural', 'clamped']);
+    expect(kochanekBartelsRule.ends).toEqual(['default', 'natural', 'clamped', 'reflect', 'duplicate']);
   });
 
   it('reads each option as one number, one per point, or absent (0)', () => {

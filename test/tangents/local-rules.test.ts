@@ -316,7 +316,7 @@ describe.each(LOCAL_RULES)('$name', (rule) => {
     [
       'not-a-knot ends',
       (p) => withProblem(p, { ends: { kind: 'not-a-knot' } }),
-      /^ends for method '[a-z-]+' must be one of 'default', 'natural', 'clamped', got "not-a-knot"$/,
+      /^ends for method '[a-z-]+' must be one of 'default', 'natural', 'clamped', 'reflect', 'duplicate', got "not-a-knot"$/,
     ],
     [
       'a clamped tangent of the wrong dimension',

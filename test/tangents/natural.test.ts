@@ -16,7 +16,7 @@ function randomProblem(
   r: Rng,
   n: number,
   d: number,
-  ends: Exclude<ResolvedEnds['kind'], 'per-end'>,
+  ends: 'default' | 'natural' | 'clamped' | 'not-a-knot',
   closed = false,
 ): TangentProblem {
   const knots = [r.uniform(-5, 5)];
