@@ -108,6 +108,7 @@ export {
 } from './hermite-document.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
+export { MAX_GLTF_ACCESSOR_VALUES, type ResolveURI } from './io/gltf-read.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
 export {
   DOCUMENT_FORMAT,

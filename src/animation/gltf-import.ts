@@ -11,14 +11,15 @@
  * Strict checks, each naming the JSON path (the errors of the strict JSON reader, `io/json-read.ts`): the asset
  * version (2.x), GLB structure (`io/glb.ts`), buffer/view/accessor bounds (`io/gltf-read.ts`), sampler
  * interpolation, accessor types and counts (input: float SCALAR, strictly increasing; output count = keys × (3 for
- * CUBICSPLINE) × (morph targets for weights)), repeated targets, sizes above `MAX_GLTF_BYTES` (= `MAX_GLB_BYTES`).
+ * CUBICSPLINE) × (morph targets for weights)), repeated targets, sizes above `MAX_GLTF_BYTES` (= `MAX_GLB_BYTES`),
+ * accessors beyond their buffer view or above `MAX_GLTF_ACCESSOR_VALUES` (checked before allocating).
  * Channels without a target node are skipped, as the specification says.
  * @module
  */
 
 import { describe } from '../base/validate.ts';
 import { checkGLBSize, isGLB, MAX_GLTF_BYTES, readGLB } from '../io/glb.ts';
-import { GLTFReader } from '../io/gltf-read.ts';
+import { GLTFReader, type ResolveURI } from '../io/gltf-read.ts';
 import { type JSONObject, parseJSONText } from '../io/json-read.ts';
 import { decodeUTF8 } from '../io/utf8.ts';
 import { Clip, TARGET_PATHS, type TargetPath } from './clip.ts';
@@ -29,6 +30,12 @@ import { type Interpolation, readWrap, type TrackWrap } from './track-options.ts
 export interface ImportGLTFOptions {
   /** Which animation to read: its index or its name. Default 0. */
   readonly animation?: number | string;
+  /**
+   * Hands over the bytes of each external buffer (a `.gltf` with a separate `.bin`): called with the buffer's `uri`
+   * as written in the JSON, it returns a `Uint8Array`. Without it an external buffer is an error naming the URI; the
+   * importer never fetches anything itself.
+   */
+  readonly resolveURI?: ResolveURI;
 }
 
 /** The three sampler interpolations of glTF 2.0. */
@@ -92,8 +99,8 @@ function hermiteExtras(r: GLTFReader, extras: unknown, path: string): JSONObject
 
 /**
  * Reads a glTF 2.0 animation into a {@link Clip} (module header): `.glb` bytes (Uint8Array or ArrayBuffer), `.gltf`
- * JSON text (a string, or UTF-8 bytes that start with `{`), or the parsed JSON object. Buffers must be the GLB BIN
- * chunk or base64 `data:` URIs. The round trip `importGLTF(exportGLTF(clip))` is exact up to float32: the times,
+ * JSON text (a string, or UTF-8 bytes that start with `{`), or the parsed JSON object. Buffers are the GLB BIN
+ * chunk, base64 `data:` URIs, or external files handed over by `options.resolveURI`. The round trip `importGLTF(exportGLTF(clip))` is exact up to float32: the times,
  * values and used tangents are those of the clip rounded to float32, so every track evaluates as glTF plays it.
  * @throws HermiteJSONTypeError / HermiteJSONRangeError with the JSON `path` of a bad value; RangeError naming the
  *   byte offset of a bad GLB container, or a size beyond `MAX_GLTF_BYTES`; TypeError for bytes that are not UTF-8 or
@@ -106,8 +113,13 @@ function hermiteExtras(r: GLTFReader, extras: unknown, path: string): JSONObject
  * ```
  */
 export function importGLTF(input: Uint8Array | ArrayBuffer | string | object, options: ImportGLTFOptions = {}): Clip {
+  if (options.resolveURI !== undefined && typeof options.resolveURI !== 'function') {
+    throw new TypeError(
+      `options.resolveURI must be a function (uri) => Uint8Array, got ${describe(options.resolveURI)}`,
+    );
+  }
   const { json, bin } = decode(input);
-  const r = new GLTFReader(json, bin);
+  const r = new GLTFReader(json, bin, options.resolveURI);
   checkAsset(r);
   const animations = r.list('animations', true);
   if (animations.length === 0) throw r.error('animations', 'glTF has no animations');

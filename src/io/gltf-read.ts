@@ -4,8 +4,11 @@
  * importer (`importGLTF`) and the mesh reader (`parseGLB`). The reader is the strict JSON reader of `json-read.ts`,
  * whose errors carry the JSON path, with glTF's buffers on top.
  * Supported: float accessors, normalized byte/short accessors (allowed for rotation and weights outputs) and unsigned
- * integer accessors read as integers (mesh indices). Not supported (a clear error): sparse accessors and external
- * (non-`data:`) buffer URIs.
+ * integer accessors read as integers (mesh indices); buffers in the GLB BIN chunk, in base64 `data:` URIs, or in
+ * external files that the caller's {@link ResolveURI} hands over (the reader itself never fetches anything). Not
+ * supported (a clear error): sparse accessors.
+ * Sizes are checked before anything is allocated: every accessor's count against its buffer view's bytes, and its
+ * count × components against {@link MAX_GLTF_ACCESSOR_VALUES}; the errors name the accessor.
  * @module
  */
 import { describe } from '../base/validate.ts';
@@ -45,6 +48,31 @@ export interface AccessorData {
  */
 export type IntegerReading = 'normalized' | 'integer';
 
+/**
+ * The most numbers (count × components) one accessor may hold: 2²⁵ = 33 554 432, a 256 MB `Float64Array` once
+ * decoded. Checked before allocating, so a small file that claims a huge count (an accessor without a buffer view is
+ * all zeros, of any count) is rejected instead of allocating gigabytes.
+ */
+export const MAX_GLTF_ACCESSOR_VALUES = 2 ** 25;
+
+/**
+ * Hands over the bytes of an external buffer: called with `buffers[i].uri` exactly as the glTF JSON writes it (a
+ * relative path, possibly percent-encoded; resolve it against the `.gltf` file's location), once per buffer. Must
+ * return the file's bytes as a `Uint8Array` (synchronously: read the files before calling the importer).
+ * @example
+ * ```ts
+ * const resolveURI = (uri: string) => readFileSync(new URL(uri, gltfFileURL));
+ * ```
+ */
+export type ResolveURI = (uri: string) => Uint8Array;
+
+/** Where an accessor's elements are: a view of its buffer view's bytes, the accessor's offset in it, the stride. */
+interface Layout {
+  readonly dv: DataView;
+  readonly offset: number;
+  readonly stride: number;
+}
+
 /** The path of a message's subject: `accessors[2]`, or `bufferViews[0]`. */
 const at = (list: string, i: number) => `${list}[${i}]`;
 
@@ -56,17 +84,20 @@ export class GLTFReader extends JSONReader {
   /** The glTF JSON document (checked to be an object). */
   readonly json: JSONObject;
   readonly #bin: Uint8Array | null;
+  readonly #resolveURI: ResolveURI | undefined;
   readonly #buffers = new Map<number, Uint8Array>();
   readonly #accessors = new Map<string, AccessorData>();
 
   /**
-   * A reader of the glTF JSON `json` whose buffer 0 may be the GLB's BIN chunk `bin`.
+   * A reader of the glTF JSON `json` whose buffer 0 may be the GLB's BIN chunk `bin`, and whose external buffers
+   * come from `resolveURI` (without it they are an error naming the URI).
    * @throws HermiteJSONTypeError if `json` is not an object.
    */
-  constructor(json: unknown, bin: Uint8Array | null) {
+  constructor(json: unknown, bin: Uint8Array | null, resolveURI?: ResolveURI) {
     super('glTF');
     this.json = this.object(json, '');
     this.#bin = bin;
+    this.#resolveURI = resolveURI;
   }
 
   /** An error at `path` whose message is `message` as given (it should start with the path). */
@@ -97,13 +128,22 @@ export class GLTFReader extends JSONReader {
       const uri = b.uri;
       if (typeof uri !== 'string') throw this.typeError(`${path}.uri`, 'a string', uri);
       const m = /^data:[^,;]*(;[^,;]*)*;base64,/.exec(uri);
-      if (!m) {
+      if (m) {
+        bytes = decodeBase64(uri.slice(m[0].length), `${path}.uri`);
+      } else if (this.#resolveURI === undefined || uri.startsWith('data:')) {
         throw this.rangeError(
           `${path}.uri`,
-          `${describe(uri)} is not a base64 data: URI; external files are not read (embed the buffer or use .glb)`,
+          uri.startsWith('data:')
+            ? `${describe(uri.slice(0, 40))} is a data: URI that is not base64`
+            : `${describe(uri)} is an external file: pass options.resolveURI to hand over its bytes (the importer never fetches anything), or embed the buffer or use .glb`,
         );
+      } else {
+        const got: unknown = this.#resolveURI(uri);
+        if (!(got instanceof Uint8Array)) {
+          throw new TypeError(`resolveURI(${describe(uri)}) must return a Uint8Array, got ${describe(got)}`);
+        }
+        bytes = got;
       }
-      bytes = decodeBase64(uri.slice(m[0].length), `${path}.uri`);
     }
     if (bytes.length < byteLength) {
       throw this.rangeError(`${path}.byteLength`, `is ${byteLength} but its data holds only ${bytes.length} bytes`);
@@ -141,6 +181,12 @@ export class GLTFReader extends JSONReader {
     }
     const components = TYPE_COMPONENTS[type]!;
     const count = this.integer(a.count, `${path}.count`, 1, MAX_GLB_BYTES);
+    if (count * components > MAX_GLTF_ACCESSOR_VALUES) {
+      throw this.error(
+        path,
+        `${path}: count ${count} × ${components} components exceeds MAX_GLTF_ACCESSOR_VALUES = ${MAX_GLTF_ACCESSOR_VALUES}`,
+      );
+    }
     const normalized = a.normalized === true;
     if (componentType !== 5126) {
       if (integers === 'normalized' && (!normalized || componentType === 5125)) {
@@ -150,23 +196,17 @@ export class GLTFReader extends JSONReader {
         throw this.rangeError(path, `must hold unsigned integers (5121, 5123, 5125) that are not normalized`);
       }
     }
+    // The view's bounds are checked first (#layout), then the data is allocated.
+    const layout = a.bufferView === undefined ? null : this.#layout(a, path, count, components, size);
     const data = new Float64Array(count * components);
-    if (a.bufferView !== undefined) this.#read(a, path, data, count, components, componentType, size, normalized);
+    if (layout) this.#read(layout, path, data, count, components, componentType, size, normalized);
     const out = { count, components, type, componentType, data };
     this.#accessors.set(key, out);
     return out;
   }
 
-  #read(
-    a: JSONObject,
-    path: string,
-    data: Float64Array,
-    count: number,
-    components: number,
-    componentType: number,
-    size: number,
-    normalized: boolean,
-  ): void {
+  /** The accessor's bytes in its buffer view, checked: offsets, stride, alignment and count within the view. */
+  #layout(a: JSONObject, path: string, count: number, components: number, size: number): Layout {
     const views = this.list('bufferViews');
     const vi = this.index(a.bufferView, `${path}.bufferView`, views.length, 'bufferViews');
     const vpath = at('bufferViews', vi);
@@ -201,7 +241,20 @@ export class GLTFReader extends JSONReader {
         `${path}: count ${count} × stride ${stride} from byteOffset ${offset} needs ${needed} bytes, but ${vpath}.byteLength is ${viewLength}`,
       );
     }
-    const dv = new DataView(bytes.buffer, bytes.byteOffset + viewOffset, viewLength);
+    return { dv: new DataView(bytes.buffer, bytes.byteOffset + viewOffset, viewLength), offset, stride };
+  }
+
+  #read(
+    layout: Layout,
+    path: string,
+    data: Float64Array,
+    count: number,
+    components: number,
+    componentType: number,
+    size: number,
+    normalized: boolean,
+  ): void {
+    const { dv, offset, stride } = layout;
     for (let e = 0; e < count; e++) {
       for (let c = 0; c < components; c++) {
         const p = offset + e * stride + c * size;

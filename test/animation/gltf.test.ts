@@ -395,7 +395,7 @@ describe('glTF errors', () => {
           d.buffers[0].uri = 'anim.bin';
         }),
       RangeError,
-      /buffers\[0\].uri "anim.bin" is not a base64 data: URI/,
+      /buffers\[0\].uri "anim.bin" is an external file: pass options.resolveURI/,
     ],
     [
       'sparse accessor',
@@ -510,5 +510,53 @@ describe('glTF errors', () => {
     expect(() => exportGLTF({} as never)).toThrow(TypeError);
     expect(() => exportGLTF(new Clip({ tracks: {} }))).toThrow(/the clip has no tracks/);
     expect(() => exportGLTF(t({}), { format: 'obj' as never })).toThrow(/options.format must be 'glb' or 'gltf'/);
+  });
+});
+
+describe('glTF external buffers and size checks (issue 15 items 2 and 3)', () => {
+  const times = [0, 0.5, 1];
+  const triplets = Array.from({ length: 9 }, (_, i) => [i, -i, 0.5 * i]);
+  test('a .gltf with a separate .bin reads through resolveURI, and evaluates as the embedded one', () => {
+    const embedded = handMadeGLTF(times, triplets);
+    const bytes = Buffer.from(embedded.buffers[0].uri.split(',')[1], 'base64');
+    const external = structuredClone(embedded);
+    external.buffers[0].uri = 'anim%20data.bin';
+    const asked: string[] = [];
+    const clip = importGLTF(external, {
+      resolveURI: (uri) => {
+        asked.push(uri);
+        return new Uint8Array(bytes);
+      },
+    });
+    expect(asked).toEqual(['anim%20data.bin']); // the uri as written, once
+    const a = clip.tracks.get('box/translation')!;
+    const b = importGLTF(embedded).tracks.get('box/translation')!;
+    for (const x of [0, 0.3, 0.5, 0.9, 1]) expect(Array.from(a.value(x))).toEqual(Array.from(b.value(x)));
+    // Without resolveURI the error names the URI (the importer never fetches anything).
+    expect(() => importGLTF(external)).toThrow(/buffers\[0\]\.uri "anim%20data\.bin" .*resolveURI/);
+    // A resolver that returns something else, or too few bytes: errors naming the URI.
+    expect(() => importGLTF(external, { resolveURI: () => 'bytes' as never })).toThrow(
+      /resolveURI\("anim%20data\.bin"\) must return a Uint8Array, got "bytes"/,
+    );
+    expect(() => importGLTF(external, { resolveURI: () => new Uint8Array(3) })).toThrow(
+      /buffers\[0\]\.byteLength is \d+ but its data holds only 3 bytes/,
+    );
+    expect(() => importGLTF(external, { resolveURI: 5 as never })).toThrow(/options\.resolveURI must be a function/);
+  });
+
+  test('an accessor whose count exceeds its bufferView, or the documented limit, is rejected before allocation', () => {
+    // The issue's file: 734 bytes of .gltf whose output accessor claims count 2^28 without a bufferView (6.4 GB of
+    // doubles if allocated).
+    const doc = handMadeGLTF(times, triplets);
+    doc.accessors[1].count = 2 ** 28;
+    delete doc.accessors[1].bufferView;
+    expect(() => importGLTF(doc)).toThrow(
+      /accessors\[1\]: count 268435456 × 3 components exceeds MAX_GLTF_ACCESSOR_VALUES = 33554432/,
+    );
+    const viewed = handMadeGLTF(times, triplets);
+    viewed.accessors[1].count = 2 ** 22;
+    expect(() => importGLTF(viewed)).toThrow(
+      /accessors\[1\]: count 4194304 × stride 12 from byteOffset 0 needs 50331648 bytes, but bufferViews\[1\]\.byteLength is 108/,
+    );
   });
 });
