@@ -319,7 +319,7 @@ describe('overflow', () => {
     expectError(
       () => HermiteSpline.interpolate([[-1.5e308], [1.5e308], [-1.5e308]], { method: 'catmull-rom' }),
       RangeError,
-      /overflows/,
+      /overflows|beyond ±MAX_COORDINATE/,
     );
   });
 });

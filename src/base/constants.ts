@@ -47,3 +47,18 @@ export const DEFAULT_ACCURACY: number = 1e-9;
  * ```
  */
 export const DEFAULT_TOLERANCE: number = 0.25;
+
+/**
+ * The largest magnitude of a coordinate, and of every power coefficient of a segment (the points, and the unit-step
+ * tangents h·m), that a spline accepts: 10¹⁰⁰. Within it every measurement is computed in plain doubles without
+ * overflow or underflow of its intermediate powers (the cube of a speed, |C′|³ ≤ (6·10¹⁰⁰)³ ≈ 2·10³⁰², is the
+ * largest), so lengths, nearest points, curvature and frames are right at any accepted scale (docs/design.md §5);
+ * beyond it construction throws a RangeError naming this limit, instead of measurements returning NaN, 0 or
+ * Infinity (coordinates ≥ about 10¹⁵⁴ square to Infinity).
+ * @example
+ * ```ts
+ * import { MAX_COORDINATE } from './constants.ts';
+ * MAX_COORDINATE; // 1e100
+ * ```
+ */
+export const MAX_COORDINATE: number = 1e100;

@@ -4,6 +4,7 @@
  * the readers (JSON documents) that build splines below it.
  * @module
  */
+import { MAX_COORDINATE } from '../base/constants.ts';
 import { arrayLike, describe, knownKeys, readKnots, readPoints } from '../base/validate.ts';
 import { createSplineData, type SplineData } from './spline-data.ts';
 
@@ -27,17 +28,24 @@ const CONSTRUCTOR_OPTIONS = ['points', 'tangents', 'inTangents', 'outTangents', 
 
 /**
  * Rejects data whose power coefficients overflow (finite input can still do so, e.g. tangents of 1e308 over a knot
- * interval of 10), so that no evaluation can return NaN or Infinity silently.
+ * interval of 10), or exceed {@link MAX_COORDINATE} in magnitude (the range in which every measurement is right,
+ * docs/design.md §5), so that no evaluation can return NaN or Infinity silently.
+ * @throws RangeError naming the segment and the coefficient.
  */
 export function checkFinite(data: SplineData): SplineData {
   const c = data.coefficients;
   for (let j = 0; j < c.length; j++) {
-    if (!Number.isFinite(c[j]!)) {
-      const segment = Math.floor(j / (4 * data.dimension));
+    const x = c[j]!;
+    if (Math.abs(x) <= MAX_COORDINATE) continue;
+    const segment = Math.floor(j / (4 * data.dimension));
+    if (!Number.isFinite(x)) {
       throw new RangeError(
-        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${c[j]})`,
+        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${x})`,
       );
     }
+    throw new RangeError(
+      `segment ${segment} has a power coefficient ${x} beyond ±MAX_COORDINATE = ${MAX_COORDINATE}: its points or tangents (times the knot interval) are too large to measure reliably`,
+    );
   }
   return data;
 }

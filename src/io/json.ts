@@ -6,6 +6,8 @@
  * document functions and `splineFromJSON` live in `json-document.ts`.
  * @module
  */
+
+import { MAX_COORDINATE } from '../base/constants.ts';
 import { nextIndex } from '../base/cyclic.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import {
@@ -186,7 +188,7 @@ function views(flat: Float64Array, count: number, d: number): Float64Array[] {
  * Checks that every segment's knot span h = u_{i+1} − u_i and power coefficients (R0 = h·out_i, R1 = h·in_{i+1},
  * 3(P1 − P0) − 2R0 − R1, 2(P0 − P1) + R0 + R1) are finite doubles, as the spline computes them. The constructor does
  * not check this; without it, finite input such as knots ±1e308, or 1e308 tangents over a long span, would make
- * every evaluation ±Infinity or NaN.
+ * every evaluation ±Infinity or NaN. Magnitudes beyond `MAX_COORDINATE` are rejected too (docs/design.md §5).
  */
 function checkFinite(reader: JSONReader, path: string, s: Omit<SplineData, 'coefficients'>): void {
   const { count, dimension: d, knots, points, inTangents, outTangents } = s;
@@ -206,6 +208,13 @@ function checkFinite(reader: JSONReader, path: string, s: Omit<SplineData, 'coef
       const c3 = 2 * (p0 - p1) + r0 + r1;
       if (!(Number.isFinite(r0) && Number.isFinite(r1) && Number.isFinite(c2) && Number.isFinite(c3))) {
         throw reader.rangeError(path, overflowMessage(i));
+      }
+      const big = Math.max(Math.abs(p0), Math.abs(r0), Math.abs(r1), Math.abs(c2), Math.abs(c3));
+      if (big > MAX_COORDINATE) {
+        throw reader.rangeError(
+          path,
+          `segment ${i} (knots[${i}] to knots[${i + 1}]) has a Hermite coefficient ${big} beyond ±MAX_COORDINATE = ${MAX_COORDINATE}`,
+        );
       }
     }
   }

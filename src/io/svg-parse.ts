@@ -13,7 +13,7 @@
  * @module
  */
 
-import { DEFAULT_TOLERANCE } from '../base/constants.ts';
+import { DEFAULT_TOLERANCE, MAX_COORDINATE } from '../base/constants.ts';
 import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import { createSplineData, type SplineData } from '../core/spline-data.ts';
 import { checkFinite } from '../core/spline-options.ts';
@@ -32,10 +32,11 @@ export const MAX_SVG_PATH_LENGTH = 1_000_000;
 export const MAX_SVG_SEGMENTS = 1_000_000;
 
 /**
- * The largest |coordinate| accepted after relative coordinates are resolved, 10³⁰⁰: below it the tangents 3(B1 − B0)
- * and the power coefficients of every segment stay finite.
+ * The largest |coordinate| accepted after relative coordinates are resolved: `MAX_COORDINATE` = 10¹⁰⁰, the range in
+ * which every measurement of the resulting splines is right (docs/design.md §5). Beyond it, a RangeError with the
+ * offset. (A segment whose power coefficients, e.g. the tangent 3(B1 − B0), exceed the limit is rejected too.)
  */
-export const MAX_SVG_COORDINATE = 1e300;
+export const MAX_SVG_COORDINATE = MAX_COORDINATE;
 
 /** Options of {@link fromSVGPath}. */
 export interface SVGParseOptions {

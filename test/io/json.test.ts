@@ -33,7 +33,9 @@ function value(r: Rng): number {
   if (kind === 1) return r.int(-5, 5);
   if (kind === 2) return r.uniform(-1, 1) * 10 ** r.int(-300, -100);
   if (kind === 3) return r.next() < 0.5 ? 5e-324 : -Number.MIN_VALUE * r.int(1, 1000);
-  if (kind === 4) return r.uniform(-1, 1) * 10 ** r.int(50, 100);
+  // Large, but within MAX_COORDINATE = 1e100 once tangents are multiplied by knot intervals ≤ 10 and combined
+  // (≤ 6×) into power coefficients (issue 15 item 6 lowered the accepted range from ~1e308 to 1e100).
+  if (kind === 4) return r.uniform(-1, 1) * 10 ** r.int(50, 97);
   return r.uniform(-1, 1) / 3;
 }
 
@@ -184,7 +186,7 @@ describe('splineToJSON / splineFromJSON round trips', () => {
 
   test('extreme doubles round trip through text exactly', () => {
     const xs = [
-      Number.MAX_VALUE / 8,
+      1e100 / 8, // MAX_COORDINATE / 8: its coefficients 3(x1 − x0) stay within MAX_COORDINATE (was Number.MAX_VALUE / 8 before issue 15 item 6)
       -Number.MIN_VALUE,
       5e-324,
       2 ** -1074 * 3,

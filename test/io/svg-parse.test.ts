@@ -369,10 +369,11 @@ describe('malformed input: SyntaxError with the offset and what was expected', (
   });
 
   test('numbers and coordinates beyond ±MAX_SVG_COORDINATE are a RangeError with the offset', () => {
-    expect(MAX_SVG_COORDINATE).toBe(1e300);
+    // Lowered from 1e300 to MAX_COORDINATE = 1e100 (issue 15 item 6: the range where every measurement is right).
+    expect(MAX_SVG_COORDINATE).toBe(1e100);
     expectThrow('M 1e999 0', RangeError, /the number 1e999 at offset 2 is beyond/);
-    expectThrow('M 0 -2e300', RangeError, /offset 4/);
-    expectThrow('M0 0 L 1e300 0 l 1e300 0', RangeError, /command at offset 17 reaches the coordinate 2e\+300/);
+    expectThrow('M 0 -2e100', RangeError, /offset 4/);
+    expectThrow('M0 0 L 1e100 0 l 1e100 0', RangeError, /command at offset 17 reaches the coordinate 2e\+100/);
   });
 
   test('bad arguments and options', () => {
