@@ -41,6 +41,7 @@ export {
   type Interpolation,
   type KeyframeTrackOptions,
   type KeyVectors,
+  MIN_KEY_SPACING,
   MIN_QUATERNION_NORM,
   QUATERNION_NORM_TOLERANCE,
   TANGENT_MODES,

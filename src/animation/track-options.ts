@@ -101,6 +101,13 @@ export interface KeyframeTrackOptions {
 export const DEFAULT_WEIGHT = 1 / 3;
 
 /**
+ * The smallest spacing t_{k+1} − t_k of two keys, 10⁻⁵⁰ s (docs/design.md §5). Closer keys are a RangeError naming
+ * them: the velocity divides by h and the acceleration by h², which underflows to 0 below about 1e-154 and made
+ * results NaN. At this spacing h² = 1e-100, so values up to ~1e200 give finite accelerations.
+ */
+export const MIN_KEY_SPACING = 1e-50;
+
+/**
  * Rotation keys whose norm differs from 1 by more than this are normalized at construction; closer ones (such as
  * float32 data read from glTF) are kept bit for bit, so round trips stay exact. Evaluation normalizes its result.
  */
@@ -243,6 +250,14 @@ export function parseTrackOptions(options: unknown): ParsedTrack {
     throw new RangeError(`values of a rotation track must be quaternions (x, y, z, w), got ${d} coordinates`);
   }
   const times = readKnots(o.times, 'times', n);
+  for (let i = 1; i < n; i++) {
+    const h = times[i]! - times[i - 1]!;
+    if (!(h >= MIN_KEY_SPACING)) {
+      throw new RangeError(
+        `times[${i}] − times[${i - 1}] = ${h} is below MIN_KEY_SPACING = ${MIN_KEY_SPACING} s; keys that close make velocities and accelerations overflow`,
+      );
+    }
+  }
   const givenIn = readKeyVectors(o.inTangents, 'inTangents', n, d)?.[0] ?? null;
   const givenOut = readKeyVectors(o.outTangents, 'outTangents', n, d)?.[0] ?? null;
   if (kind === 'rotation') readRotationKeys(values);

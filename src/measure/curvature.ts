@@ -104,14 +104,23 @@ export function segmentCurvature(data: SplineData, segment: number, t: number): 
  * zero, e.g. a zero-length segment), +∞ otherwise (a true cusp; the one-sided limits are ±∞, so no sign is given).
  * Near a cusp where the speed is tiny but not 0, |κ| is correspondingly huge and may overflow to ±∞.
  * Accuracy: a few ε relative to |P″|/|P′|² (scaled norms, so no overflow or underflow at any coordinate scale).
- * @throws TypeError / RangeError naming `u` if it is not a finite number.
+ * @throws TypeError / RangeError naming `u` if it is not a finite number, or so far outside the domain that the
+ *   extrapolated cubic overflows (|t|³ beyond the double range, e.g. u = 1e300).
  * @example
  * // The parabola (t, t²): κ(t) = 2/(1 + 4t²)^{3/2}, so κ(0) = 2.
  * curvature(dataOf(new HermiteSpline({ points: [[0, 0], [1, 1]], tangents: [[1, 0], [1, 2]] })), 0); // 2
  */
 export function curvature(data: SplineData, u: number): number {
   locate(data, finiteNumber(u, 'u'), where);
-  return segmentCurvature(data, where.segment, where.t);
+  return checkedCurvature(segmentCurvature(data, where.segment, where.t), u, 'u');
+}
+
+/** NaN only comes from an overflowing extrapolation (far outside the domain): a RangeError naming the parameter. */
+function checkedCurvature(k: number, u: number, name: string): number {
+  if (!Number.isNaN(k)) return k;
+  throw new RangeError(
+    `${name} = ${u} is too far outside the domain: the extrapolated cubic overflows there, so its curvature is not computable`,
+  );
 }
 
 /**
@@ -143,12 +152,15 @@ export function curvatures(data: SplineData, us: ArrayLike<number>, out?: Float6
   const d = data.dimension;
   ensure(d);
   const at: Location = { segment: 0, t: 0 };
-  if (d === 2) return planarCurvatures(data, list, out, at);
-  for (let j = 0; j < n; j++) {
-    locateNear(data, list[j]!, at.segment, at);
-    segmentJet(data, at.segment, at.t, jet);
-    out[j] = curvatureFromDerivatives(d);
+  if (d === 2) planarCurvatures(data, list, out, at);
+  else {
+    for (let j = 0; j < n; j++) {
+      locateNear(data, list[j]!, at.segment, at);
+      segmentJet(data, at.segment, at.t, jet);
+      out[j] = curvatureFromDerivatives(d);
+    }
   }
+  for (let j = 0; j < n; j++) if (Number.isNaN(out[j])) checkedCurvature(out[j]!, list[j]!, `us[${j}]`);
   return out;
 }
 

@@ -52,6 +52,9 @@ export function extrude(profile: SplineHandle, depth: number, options: ExtrudeOp
   const profileData = readSpline(profile, 'profile', 2);
   const h = finiteNumber(depth, 'depth');
   if (h === 0) throw new RangeError('depth must be a finite number ≠ 0, got 0');
+  if (!Number.isFinite(Math.fround(h))) {
+    throw new RangeError(`depth = ${h} is beyond the float32 range (±3.4028235e38) that mesh positions store`);
+  }
   if (options === null || typeof options !== 'object') {
     throw new TypeError(`options must be an object, got ${describe(options)}`);
   }

@@ -72,7 +72,7 @@ const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
  * every face uses equal triples i/i/i, vertex i is the i-th `v` line, so `parseOBJ(toOBJ(mesh))` equals `mesh`
  * exactly, unused vertices included.
  * @throws RangeError naming the line (1-based) and the statement: unknown statements, wrong numbers of values,
- *   non-numeric or non-finite values, faces that are not triangles or lack a `vt` or `vn` index, indices out of
+ *   non-numeric or non-finite values, values beyond float32 (which `Mesh` stores, so `toOBJ` could not write them), faces that are not triangles or lack a `vt` or `vn` index, indices out of
  *   range, and text longer than {@link MAX_OBJ_LENGTH}; TypeError if `text` is not a string.
  * @example
  * ```ts
@@ -105,6 +105,9 @@ export function parseOBJ(text: string): Mesh {
       return values.map((s) => {
         const x = Number(s);
         if (!NUMBER.test(s) || !Number.isFinite(x)) throw new RangeError(`${where}: '${s}' is not a finite number`);
+        if (!Number.isFinite(Math.fround(x))) {
+          throw new RangeError(`${where}: '${s}' is beyond the float32 range (±3.4028235e38) that meshes store`);
+        }
         return x;
       });
     };

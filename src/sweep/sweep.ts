@@ -255,7 +255,7 @@ export function sweepData(profileData: SplineData, data: SplineData, options: Sw
     origins.set(evaluate(data, us[j]!, 0, point), 3 * j);
     scales[j] = scale(us[j]!);
   }
-  return ringMesh(
+  const mesh = ringMesh(
     stations,
     {
       count,
@@ -269,4 +269,15 @@ export function sweepData(profileData: SplineData, data: SplineData, options: Sw
     },
     { weld, caps },
   );
+  // Finite input can still leave float32 (the mesh's storage): a clear error instead of Infinity or NaN vertices.
+  for (const list of [mesh.positions, mesh.normals]) {
+    for (let j = 0; j < list.length; j++) {
+      if (!Number.isFinite(list[j]!)) {
+        throw new RangeError(
+          `sweep: vertex ${Math.floor(j / 3)} is ${list[j]}: the path, the profile and options.scale give coordinates beyond the float32 range (±3.4028235e38) that meshes store`,
+        );
+      }
+    }
+  }
+  return mesh;
 }
