@@ -60,7 +60,7 @@ export {
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
 export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
-export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE, MAX_COORDINATE } from './base/constants.ts';
+export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE, MAX_COORDINATE, MAX_POINTS, MAX_SAMPLES } from './base/constants.ts';
 export {
   B_SPLINE,
   type BasisMatrix,

@@ -16,6 +16,7 @@ import {
   oneOf,
   outVector,
   readVector,
+  sampleCount,
 } from './base/validate.ts';
 import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './core/continuity.ts';
 import { drawTo, type PathSink, type PolylineSink } from './core/path-sink.ts';
@@ -220,16 +221,13 @@ export class HermiteSpline {
   }
 
   /**
-   * `count` ≥ 2 points evenly spaced in u over the domain, both ends included, as a flat `Float64Array`
+   * `count` ∈ [2, `MAX_SAMPLES`] points evenly spaced in u over the domain, both ends included, as a flat `Float64Array`
    * `[x0, y0, …, x1, y1, …]`, at u_j = u_0 + j·Δ with Δ = (u_N − u_0)/(count − 1), and exactly u_N for the last, each
    * bit-identical to `point(u_j)`. Per-segment power coefficients are precomputed, so this allocates nothing per point
    * and costs O(count + segments).
    */
   sample(count: number, out?: Float64Array): Float64Array {
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
-      throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
-    }
-    return sampleUniform(this.#data, count, outVector(out, count * this.#data.dimension));
+    return sampleUniform(this.#data, sampleCount(count), outVector(out, count * this.#data.dimension));
   }
 
   /** The points (or `order`-th derivatives) at each parameter of `us`, flat, O(log n) each. */
@@ -399,13 +397,11 @@ export class HermiteSpline {
   }
 
   /**
-   * `count` ≥ 2 points evenly spaced in arc length, both ends included, as a flat `Float64Array`; each spacing is
+   * `count` ∈ [2, `MAX_SAMPLES`] points evenly spaced in arc length, both ends included, as a flat `Float64Array`; each spacing is
    * L/(count − 1) within 2·accuracy. Walks the segments in order with warm-started Newton: O(count + segments).
    */
   sampleByLength(count: number, out?: Float64Array, accuracy?: number): Float64Array {
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
-      throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
-    }
+    sampleCount(count);
     return splineSampleByLength(this.#data, count, outVector(out, count * this.#data.dimension), accuracy);
   }
 

@@ -5,7 +5,7 @@
  * (rotations), the options in `track-options.ts`.
  * @module
  */
-import { describe, finiteNumber } from '../base/validate.ts';
+import { describe, finiteNumber, sampleCount } from '../base/validate.ts';
 import { resolveRotationTangents } from './quaternion.ts';
 import { resolveVectorTangents } from './tangent-modes.ts';
 import {
@@ -359,16 +359,14 @@ export class KeyframeTrack {
   }
 
   /**
-   * `count` values at evenly spaced times from t0 to t1 (both included; t1 exactly for the last; one value at t0 when
+   * `count` (1 … `MAX_SAMPLES`) values at evenly spaced times from t0 to t1 (both included; t1 exactly for the last; one value at t0 when
    * count = 1), as a flat `Float64Array` of count·dimension numbers, each bit-identical to `value(t)`. Sequential, so
    * O(count + log n).
    */
   sample(t0: number, t1: number, count: number, out?: Float64Array): Float64Array {
     const a = checkTime(t0, 't0');
     const b = checkTime(t1, 't1');
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 1) {
-      throw new RangeError(`count must be an integer ≥ 1, got ${describe(count)}`);
-    }
+    sampleCount(count, 'count', 1);
     const d = this.#data.dimension;
     const o = outVector(out, count * d);
     const one = new Float64Array(d);

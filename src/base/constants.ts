@@ -62,3 +62,26 @@ export const DEFAULT_TOLERANCE: number = 0.25;
  * ```
  */
 export const MAX_COORDINATE: number = 1e100;
+
+/**
+ * The most points one call samples (`sample`, `sampleByLength`, `KeyframeTrack.sample`): 10⁷, as
+ * `MAX_FLATTEN_POINTS`. A larger count throws a RangeError naming this limit before anything is allocated (2²⁸
+ * samples of a 3-D curve would be a 6 GB array).
+ * @example
+ * ```ts
+ * import { MAX_SAMPLES } from './constants.ts';
+ * MAX_SAMPLES; // 10_000_000
+ * ```
+ */
+export const MAX_SAMPLES: number = 10_000_000;
+
+/**
+ * The most points (or tangents) a spline, an interpolation or a point list accepts: 10⁷. A longer list, including an
+ * array-like with a huge `length`, throws a RangeError naming this limit before its entries are read.
+ * @example
+ * ```ts
+ * import { MAX_POINTS } from './constants.ts';
+ * MAX_POINTS; // 10_000_000
+ * ```
+ */
+export const MAX_POINTS: number = 10_000_000;

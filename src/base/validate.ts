@@ -6,6 +6,7 @@
  * docs/design.md §5 lists the cases.
  * @module
  */
+import { MAX_POINTS, MAX_SAMPLES } from './constants.ts';
 
 /** Formats a value for an error message: strings quoted, numbers as written, objects by their type. */
 export function describe(value: unknown): string {
@@ -101,6 +102,9 @@ export function readPoints(
   const list = arrayLike(value, name);
   if (list.length < minCount) {
     throw new RangeError(`${name} must hold at least ${minCount} points for ${why}, got ${list.length}`);
+  }
+  if (list.length > MAX_POINTS) {
+    throw new RangeError(`${name} must hold at most ${MAX_POINTS} points (MAX_POINTS), got ${list.length}`);
   }
   if (list.length === 0) return { count: 0, dimension: dimension ?? 0, data: new Float64Array(0) };
   const first = arrayLike(list[0], `${name}[0]`);
@@ -242,4 +246,18 @@ export function exactOutVector(out: Float64Array | undefined, length: number, na
     throw new RangeError(`${name} must be a Float64Array of length ${length}, got one of length ${out.length}`);
   }
   return out;
+}
+
+/**
+ * Reads a sample count: an integer in [min, MAX_SAMPLES] (`MAX_SAMPLES` = 10⁷, base/constants.ts).
+ * @throws RangeError naming `name`, the range and the value.
+ */
+export function sampleCount(value: unknown, name = 'count', min = 2): number {
+  if (typeof value !== 'number' || !Number.isInteger(value) || value < min) {
+    throw new RangeError(`${name} must be an integer ≥ ${min}, got ${describe(value)}`);
+  }
+  if (value > MAX_SAMPLES) {
+    throw new RangeError(`${name} must be at most MAX_SAMPLES = ${MAX_SAMPLES}, got ${describe(value)}`);
+  }
+  return value;
 }
