@@ -26,6 +26,7 @@ const WORKLOADS = [
   ['W5', 'w5-flatten.mjs'],
   ['W6', 'w6-svg.mjs'],
   ['W7', 'w7-editor.mjs'],
+  ['W8', 'w8-svg-parse.mjs'],
   ['A1', 'a1-playback.mjs'],
 ];
 

@@ -33,7 +33,12 @@ import {
 } from './core/spline-data.ts';
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
 import { attachSplineData } from './core/spline-handle.ts';
-import { checkFinite, type HermiteSplineOptions, splineDataFromOptions } from './core/spline-options.ts';
+import {
+  checkFinite,
+  checkSplineData,
+  type HermiteSplineOptions,
+  splineDataFromOptions,
+} from './core/spline-options.ts';
 import { HermiteSegment } from './hermite-segment.ts';
 import { type SplineJSON, splineOptionsFromJSON, splineToJSON } from './io/json.ts';
 import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
@@ -104,12 +109,11 @@ export class HermiteSpline {
   }
 
   /**
-   * @internal Wraps data that is already validated, finite coefficients included (`splineDataFromOptions`,
-   * `parseSVGPathData` and `checkFinite` have checked it), without checking again; for modules of this library only
-   * (not exported from index.ts).
+   * @internal Wraps spline data, checking its shape, its knots and its coefficients (`checkSplineData`; O(n)), so that
+   * malformed data is a TypeError naming the field rather than an engine error later.
    */
   static fromData(data: SplineData): HermiteSpline {
-    return new HermiteSpline({ [DATA]: data } as unknown as HermiteSplineOptions);
+    return new HermiteSpline({ [DATA]: checkSplineData(data) } as unknown as HermiteSplineOptions);
   }
 
   static #wrap(data: SplineData): HermiteSpline {

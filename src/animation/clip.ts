@@ -33,6 +33,7 @@ export interface TrackTarget {
  * parseTrackName('arm');          // null
  */
 export function parseTrackName(name: string): TrackTarget | null {
+  if (typeof name !== 'string') throw new TypeError(`name must be a string, got ${describe(name)}`);
   const cut = name.lastIndexOf('/');
   if (cut <= 0) return null;
   const path = name.slice(cut + 1);

@@ -17,6 +17,7 @@
  * ed., §9.4 `rtsafe`), to within 2⁻⁵² in u: exact up to rounding, typically 2–5 steps.
  * @module
  */
+import { describe, finiteNumber } from '../base/validate.ts';
 
 /** Newton/bisection steps at most; each rejected Newton step halves the bracket, so 64 steps reach 2⁻⁶⁴. */
 const MAX_SOLVE_STEPS = 64;
@@ -26,12 +27,29 @@ const U_RESOLUTION = 2 ** -52;
 
 /**
  * Solves X(u) = x for the weighted time cubic X = Bézier(0, w⁺, 1 − w⁻, 1), weights in [0, 1].
- * @param x normalized time in [0, 1] (clamped).
+ * @param x normalized time, a finite number (clamped to [0, 1]).
+ * @param wOut, wIn the time weights, numbers in [0, 1].
  * @returns u ∈ [0, 1]; exact (X(u) = x) when both weights are ⅓.
+ * @throws TypeError / RangeError naming the argument and its value (NaN is no longer read as 0).
  * @example
  * solveWeightedTime(0.25, 1 / 3, 1 / 3); // 0.25
  */
 export function solveWeightedTime(x: number, wOut: number, wIn: number): number {
+  finiteNumber(x, 'x');
+  for (const [name, w] of [
+    ['wOut', wOut],
+    ['wIn', wIn],
+  ] as const) {
+    if (!(typeof w === 'number' && w >= 0 && w <= 1)) {
+      const kind = typeof w === 'number' ? RangeError : TypeError;
+      throw new kind(`${name} must be a number in [0, 1], got ${describe(w)}`);
+    }
+  }
+  return solveTime(x, wOut, wIn);
+}
+
+/** {@link solveWeightedTime} on validated input (the evaluation path). */
+function solveTime(x: number, wOut: number, wIn: number): number {
   if (!(x > 0)) return 0;
   if (x >= 1) return 1;
   const c1 = 3 * wOut;
@@ -74,7 +92,7 @@ export function weightedSegmentEval(
   wIn: number,
   x: number,
 ): void {
-  const u = solveWeightedTime(x, wOut, wIn);
+  const u = solveTime(x, wOut, wIn);
   const c1 = 3 * wOut;
   const c2 = 3 * (1 - wIn) - 6 * wOut;
   const c3 = 3 * wOut + 3 * wIn - 2;

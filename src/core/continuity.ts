@@ -3,7 +3,9 @@
  * docs/design.md §3: G0 positions meet; G1 tangent directions agree; C1 tangents are equal; C2 second derivatives too.
  * @module
  */
+
 import { nextIndex, previousIndex } from '../base/cyclic.ts';
+import { describe } from '../base/validate.ts';
 import { sumSquaresNorm } from '../math/vector.ts';
 import { evaluateSegment, type SplineData } from './spline-data.ts';
 
@@ -25,7 +27,7 @@ export function checkJoinIndex(data: SplineData, i: unknown, name = 'i'): number
   const lo = data.closed ? 0 : 1;
   const hi = data.closed ? data.count - 1 : data.count - 2;
   if (typeof i !== 'number' || !Number.isInteger(i))
-    throw new TypeError(`${name} must be an integer knot index, got ${String(i)}`);
+    throw new TypeError(`${name} must be an integer knot index, got ${describe(i)}`);
   if (i < lo || i > hi) {
     const why = data.closed ? '' : ' (the two end knots of an open spline are not joins)';
     throw new RangeError(`${name} must be a join in [${lo}, ${hi}]${why}, got ${i}`);

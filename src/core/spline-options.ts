@@ -51,6 +51,48 @@ export function checkFinite(data: SplineData): SplineData {
 }
 
 /**
+ * Checks that `data` is well-formed {@link SplineData} (for `HermiteSpline.fromData`): an object with an integer
+ * `dimension` ≥ 1, `count` ≥ 2, a boolean `closed`, Float64Array `knots` (count, or count + 1 closed; finite and
+ * strictly increasing), `points`, `inTangents`, `outTangents` (count·dimension) and `coefficients` (4·dimension per
+ * segment), then {@link checkFinite}.
+ * @throws TypeError / RangeError naming the field and the value.
+ */
+export function checkSplineData(data: unknown): SplineData {
+  if (typeof data !== 'object' || data === null) {
+    throw new TypeError(`data must be SplineData (an object), got ${describe(data)}`);
+  }
+  const d = data as Partial<Record<keyof SplineData, unknown>>;
+  const { dimension, count, closed } = d;
+  if (typeof dimension !== 'number' || !Number.isInteger(dimension) || dimension < 1) {
+    throw new TypeError(`data must be SplineData: data.dimension must be an integer ≥ 1, got ${describe(dimension)}`);
+  }
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
+    throw new TypeError(`data must be SplineData: data.count must be an integer ≥ 2, got ${describe(count)}`);
+  }
+  if (typeof closed !== 'boolean') {
+    throw new TypeError(`data must be SplineData: data.closed must be a boolean, got ${describe(closed)}`);
+  }
+  const segments = closed ? count : count - 1;
+  const lengths: [keyof SplineData, number][] = [
+    ['knots', segments + 1],
+    ['points', count * dimension],
+    ['inTangents', count * dimension],
+    ['outTangents', count * dimension],
+    ['coefficients', 4 * segments * dimension],
+  ];
+  for (const [key, length] of lengths) {
+    const v = d[key];
+    if (!(v instanceof Float64Array) || v.length !== length) {
+      throw new TypeError(
+        `data must be SplineData: data.${key} must be a Float64Array of length ${length}, got ${describe(v)}`,
+      );
+    }
+  }
+  readKnots(d.knots as Float64Array, 'data.knots', segments + 1);
+  return checkFinite(data as SplineData);
+}
+
+/**
  * Validates constructor options into spline data: every point and tangent finite, one dimension, at least 2
  * points, strictly increasing knots (default 0, 1, 2, …; one more when closed), the coefficients finite.
  * @throws TypeError / RangeError naming the argument, the index and the value (docs/design.md §5).

@@ -4,7 +4,7 @@
  * @module
  */
 
-import { describe, knownKeys } from '../base/validate.ts';
+import { describe, finiteNumber, knownKeys } from '../base/validate.ts';
 import { drawTo, type PathSink } from '../core/path-sink.ts';
 import type { SplineData } from '../core/spline-data.ts';
 
@@ -50,6 +50,11 @@ function plainDecimal(s: string): string {
  * @example formatSVGNumber(-0.0000001); // "-0.0000001"; formatSVGNumber(1 / 3, 3) === "0.333"
  */
 export function formatSVGNumber(x: number, digits?: number): string {
+  finiteNumber(x, 'x');
+  if (digits !== undefined && !(Number.isInteger(digits) && digits >= 0 && digits <= MAX_SVG_DIGITS)) {
+    const kind = typeof digits === 'number' ? RangeError : TypeError;
+    throw new kind(`digits must be an integer in [0, ${MAX_SVG_DIGITS}], got ${describe(digits)}`);
+  }
   let s: string;
   if (digits === undefined) s = plainDecimal(String(x));
   else {

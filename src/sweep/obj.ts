@@ -4,7 +4,7 @@
  *   and `f` statements; indices are 1-based, negative ones count back from the end).
  * @module
  */
-import { describe } from '../base/validate.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
 import { checkMesh, type Mesh } from './mesh.ts';
 
 /** The longest OBJ text {@link parseOBJ} accepts, 2²⁸ characters (256 MiB); longer input throws a RangeError. */
@@ -15,6 +15,7 @@ export const MAX_OBJ_LENGTH = 2 ** 28;
  * Math.fround(0.1), so that OBJ text round-trips `Float32Array`s exactly.
  */
 export function formatFloat32(x: number): string {
+  finiteNumber(x, 'x');
   if (x === 0) return '0';
   for (let digits = 1; digits <= 9; digits++) {
     const s = x.toPrecision(digits);

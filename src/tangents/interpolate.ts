@@ -64,10 +64,23 @@ export interface Interpolated {
  * Knots from chord lengths: u_0 = 0, u_{i+1} = u_i + |p_{i+1} − p_i|^α (and one more, back to p_0, when closed).
  * Yuksel, Schaefer & Keyser 2011 (docs/formulas.md F6): α = ½ is the only member of the family with no cusps or
  * self-intersections within a segment.
+ * @throws TypeError / RangeError naming the argument for points that are not a Float64Array of whole points, an α
+ *   that is not a number in [0, 1] (strings, booleans and arrays are not coerced), `closed` not a boolean.
  * @throws RangeError if α > 0 and two consecutive points coincide (or are so close that their knots round to the
  *   same value), since their knots would be equal.
  */
 export function alphaKnots(points: Float64Array, dimension: number, alpha: number, closed: boolean): Float64Array {
+  if (!(points instanceof Float64Array)) throw new TypeError(`points must be a Float64Array, got ${describe(points)}`);
+  if (typeof dimension !== 'number' || !Number.isInteger(dimension) || dimension < 1) {
+    throw new RangeError(`dimension must be an integer ≥ 1, got ${describe(dimension)}`);
+  }
+  if (points.length % dimension !== 0) {
+    throw new RangeError(`points.length ${points.length} is not a multiple of dimension ${dimension}`);
+  }
+  if (typeof alpha !== 'number') throw new TypeError(`alpha must be a finite number in [0, 1], got ${describe(alpha)}`);
+  if (!(alpha >= 0 && alpha <= 1))
+    throw new RangeError(`alpha must be a finite number in [0, 1], got ${describe(alpha)}`);
+  if (typeof closed !== 'boolean') throw new TypeError(`closed must be a boolean, got ${describe(closed)}`);
   const n = points.length / dimension;
   const segments = closed ? n : n - 1;
   const knots = new Float64Array(segments + 1);
