@@ -169,8 +169,18 @@ export { cardinalTangents } from './tangents/cardinal.ts';
 export { catmullRomTangents } from './tangents/catmull-rom.ts';
 export { finiteDifferenceTangents } from './tangents/finite-difference.ts';
 export { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
-export { alphaKnots, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
+export { alphaKnots, type EndSpec, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
 export { kochanekBartelsTangents } from './tangents/kochanek-bartels.ts';
 export { monotoneTangents } from './tangents/monotone.ts';
 export { naturalTangents } from './tangents/natural.ts';
-export type { ClampedEnds, PlainEnds, ResolvedEnds, TangentProblem, TangentRule, Tangents } from './tangents/types.ts';
+export type {
+  ClampedEnds,
+  EndCondition,
+  PerEnds,
+  PhantomEnds,
+  PlainEnds,
+  ResolvedEnds,
+  TangentProblem,
+  TangentRule,
+  Tangents,
+} from './tangents/types.ts';

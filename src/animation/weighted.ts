@@ -28,7 +28,8 @@ const U_RESOLUTION = 2 ** -52;
 /**
  * Solves X(u) = x for the weighted time cubic X = Bézier(0, w⁺, 1 − w⁻, 1), weights in [0, 1].
  * @param x normalized time, a finite number (clamped to [0, 1]).
- * @param wOut, wIn the time weights, numbers in [0, 1].
+ * @param wOut the out-weight of the segment's first key, a number in [0, 1].
+ * @param wIn the in-weight of its second key, a number in [0, 1].
  * @returns u ∈ [0, 1]; exact (X(u) = x) when both weights are ⅓.
  * @throws TypeError / RangeError naming the argument and its value (NaN is no longer read as 0).
  * @example

@@ -19,7 +19,12 @@ export type EndSpec =
   | ArrayLike<number>
   | 'natural'
   | 'not-a-knot'
-  | { readonly derivative: 1 | 2; readonly value: ArrayLike<number> };
+  | {
+      /** Which derivative is given: 1 (a tangent) or 2. */
+      readonly derivative: 1 | 2;
+      /** Its value, a vector of the spline's dimension, per unit of u (per unit of u squared for 2). */
+      readonly value: ArrayLike<number>;
+    };
 
 /**
  * End conditions: natural (second derivative zero), closed, not-a-knot (natural method), the peers' phantom points

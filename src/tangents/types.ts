@@ -44,9 +44,22 @@ export interface ClampedEnds {
  * natural rule only), or a given first or second derivative (`(1, value)`, `(2, value)`), per unit of u.
  */
 export type EndCondition =
-  | { readonly kind: 'natural' }
-  | { readonly kind: 'not-a-knot' }
-  | { readonly kind: 'derivative'; readonly order: 1 | 2; readonly value: Float64Array };
+  | {
+      /** x″ = 0 at the end. */
+      readonly kind: 'natural';
+    }
+  | {
+      /** x‴ continuous across the second (second-to-last) knot. */
+      readonly kind: 'not-a-knot';
+    }
+  | {
+      /** A given derivative. */
+      readonly kind: 'derivative';
+      /** 1 (the tangent) or 2. */
+      readonly order: 1 | 2;
+      /** The derivative, of the spline's dimension. */
+      readonly value: Float64Array;
+    };
 
 /** A condition per end (`ends: [start, end]` with at least one end that is not a tangent vector). */
 export interface PerEnds {
