@@ -50,6 +50,12 @@ export interface JSONLimits {
   readonly maxExtensionValues: number;
   /** Characters of an object key inside an extension value: 1,000. */
   readonly maxExtensionKeyLength: number;
+  /**
+   * Keys of any one JSON object in the text: 100,000. Checked by a linear pre-scan of the text before `JSON.parse`
+   * builds anything, so that an object with millions of keys (a `meta` of 10⁶ keys is 12 MB) is rejected at once
+   * instead of after building it; the tighter per-kind limits (`maxMetaKeys`, `maxExtensions`) apply afterwards.
+   */
+  readonly maxObjectKeys: number;
   /** Characters of one string inside an extension value: 2²⁰ = 1,048,576. */
   readonly maxExtensionStringLength: number;
 }
@@ -79,6 +85,7 @@ export const JSON_LIMITS: JSONLimits = Object.freeze({
   maxExtensionValues: 1 << 20,
   maxExtensionKeyLength: 1000,
   maxExtensionStringLength: 1 << 20,
+  maxObjectKeys: 100_000,
 });
 
 /**
@@ -342,6 +349,44 @@ export class JSONReader {
 }
 
 /**
+ * The linear pre-scan of {@link parseJSONText}: counts the members of every object (one `:` outside strings per
+ * member, at that object's level) and throws as soon as one exceeds `JSON_LIMITS.maxObjectKeys`, with the offset of
+ * the object's `{`. Strings are skipped with their escapes; malformed text is left to `JSON.parse`. O(length), one
+ * small stack.
+ */
+function checkObjectSizes(text: string, root: string, shift: number): void {
+  const max = JSON_LIMITS.maxObjectKeys;
+  const counts: number[] = []; // per open bracket: members so far (objects), −1 for arrays
+  const starts: number[] = [];
+  const n = text.length;
+  for (let i = 0; i < n; i++) {
+    const c = text.charCodeAt(i);
+    if (c === 34) {
+      // a string: skip to its closing quote
+      for (i++; i < n; i++) {
+        const d = text.charCodeAt(i);
+        if (d === 92) i++;
+        else if (d === 34) break;
+      }
+    } else if (c === 123 || c === 91) {
+      counts.push(c === 123 ? 0 : -1);
+      starts.push(i);
+    } else if (c === 125 || c === 93) {
+      counts.pop();
+      starts.pop();
+    } else if (c === 58 && counts.length > 0 && counts[counts.length - 1]! >= 0) {
+      const k = ++counts[counts.length - 1]!;
+      if (k > max) {
+        throw new HermiteJSONRangeError(
+          '',
+          `${root}: the object at offset ${starts[starts.length - 1]! + shift} has more than JSON_LIMITS.maxObjectKeys = ${max} keys`,
+        );
+      }
+    }
+  }
+}
+
+/**
  * Parses JSON text for an importer — documents, splines, tracks and glTF alike: the length limit, a leading
  * byte-order mark skipped, and `JSON.parse`'s SyntaxError rethrown as a {@link HermiteJSONSyntaxError} with the
  * character position.
@@ -367,6 +412,7 @@ export function parseJSONText(
     );
   }
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
+  checkObjectSizes(body, root, body === text ? 0 : 1);
   try {
     return JSON.parse(body);
   } catch (error) {
