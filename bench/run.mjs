@@ -28,6 +28,7 @@ const WORKLOADS = [
   ['W7', 'w7-editor.mjs'],
   ['A1', 'a1-playback.mjs'],
   ['W8', 'w8-parsesvg.mjs'],
+  ['W9', 'w9-svg-path-data.mjs'],
   ['I1', 'i1-intersect.mjs'],
 ];
 

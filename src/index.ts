@@ -41,6 +41,7 @@ export {
   type Interpolation,
   type KeyframeTrackOptions,
   type KeyVectors,
+  MIN_KEY_SPACING,
   MIN_QUATERNION_NORM,
   QUATERNION_NORM_TOLERANCE,
   TANGENT_MODES,
@@ -59,7 +60,7 @@ export {
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
 export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
-export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE } from './base/constants.ts';
+export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE, MAX_COORDINATE, MAX_POINTS, MAX_SAMPLES } from './base/constants.ts';
 export {
   B_SPLINE,
   type BasisMatrix,
@@ -119,6 +120,7 @@ export {
 } from './hermite-path.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
+export { MAX_GLTF_ACCESSOR_VALUES, type ResolveURI } from './io/gltf-read.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
 export {
   DOCUMENT_FORMAT,
@@ -213,8 +215,18 @@ export { cardinalTangents } from './tangents/cardinal.ts';
 export { catmullRomTangents } from './tangents/catmull-rom.ts';
 export { finiteDifferenceTangents } from './tangents/finite-difference.ts';
 export { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
-export { alphaKnots, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
+export { alphaKnots, type EndSpec, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
 export { kochanekBartelsTangents } from './tangents/kochanek-bartels.ts';
 export { monotoneTangents } from './tangents/monotone.ts';
 export { naturalTangents } from './tangents/natural.ts';
-export type { ClampedEnds, PlainEnds, ResolvedEnds, TangentProblem, TangentRule, Tangents } from './tangents/types.ts';
+export type {
+  ClampedEnds,
+  EndCondition,
+  PerEnds,
+  PhantomEnds,
+  PlainEnds,
+  ResolvedEnds,
+  TangentProblem,
+  TangentRule,
+  Tangents,
+} from './tangents/types.ts';

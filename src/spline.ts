@@ -16,6 +16,7 @@ import {
   oneOf,
   outVector,
   readVector,
+  sampleCount,
 } from './base/validate.ts';
 import { CONTINUITIES, type Continuity, checkJoinIndex, classifyJoin, enforceJoin } from './core/continuity.ts';
 import { drawTo, type PathSink, type PolylineSink } from './core/path-sink.ts';
@@ -33,7 +34,12 @@ import {
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
 import { attachSplineData } from './core/spline-handle.ts';
 import { type JoinOptions, joinData, splitAtKnotData, toLineData } from './core/spline-join.ts';
-import { checkFinite, type HermiteSplineOptions, splineDataFromOptions } from './core/spline-options.ts';
+import {
+  checkFinite,
+  checkSplineData,
+  type HermiteSplineOptions,
+  splineDataFromOptions,
+} from './core/spline-options.ts';
 import { HermiteSegment } from './hermite-segment.ts';
 import { type SplineJSON, splineOptionsFromJSON, splineToJSON } from './io/json.ts';
 import { parseSVGPathData, type SVGParseOptions } from './io/svg-parse.ts';
@@ -107,12 +113,11 @@ export class HermiteSpline {
   }
 
   /**
-   * @internal Wraps data that is already validated, finite coefficients included (`splineDataFromOptions`,
-   * `parseSVGPathData` and `checkFinite` have checked it), without checking again; for modules of this library only
-   * (not exported from index.ts).
+   * @internal Wraps spline data, checking its shape, its knots and its coefficients (`checkSplineData`; O(n)), so that
+   * malformed data is a TypeError naming the field rather than an engine error later.
    */
   static fromData(data: SplineData): HermiteSpline {
-    return new HermiteSpline({ [DATA]: data } as unknown as HermiteSplineOptions);
+    return new HermiteSpline({ [DATA]: checkSplineData(data) } as unknown as HermiteSplineOptions);
   }
 
   static #wrap(data: SplineData): HermiteSpline {
@@ -224,16 +229,13 @@ export class HermiteSpline {
   }
 
   /**
-   * `count` ≥ 2 points evenly spaced in u over the domain, both ends included, as a flat `Float64Array`
+   * `count` ∈ [2, `MAX_SAMPLES`] points evenly spaced in u over the domain, both ends included, as a flat `Float64Array`
    * `[x0, y0, …, x1, y1, …]`, at u_j = u_0 + j·Δ with Δ = (u_N − u_0)/(count − 1), and exactly u_N for the last, each
    * bit-identical to `point(u_j)`. Per-segment power coefficients are precomputed, so this allocates nothing per point
    * and costs O(count + segments).
    */
   sample(count: number, out?: Float64Array): Float64Array {
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
-      throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
-    }
-    return sampleUniform(this.#data, count, outVector(out, count * this.#data.dimension));
+    return sampleUniform(this.#data, sampleCount(count), outVector(out, count * this.#data.dimension));
   }
 
   /** The points (or `order`-th derivatives) at each parameter of `us`, flat, O(log n) each. */
@@ -447,13 +449,11 @@ export class HermiteSpline {
   }
 
   /**
-   * `count` ≥ 2 points evenly spaced in arc length, both ends included, as a flat `Float64Array`; each spacing is
+   * `count` ∈ [2, `MAX_SAMPLES`] points evenly spaced in arc length, both ends included, as a flat `Float64Array`; each spacing is
    * L/(count − 1) within 2·accuracy. Walks the segments in order with warm-started Newton: O(count + segments).
    */
   sampleByLength(count: number, out?: Float64Array, accuracy?: number): Float64Array {
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
-      throw new RangeError(`count must be an integer ≥ 2, got ${describe(count)}`);
-    }
+    sampleCount(count);
     return splineSampleByLength(this.#data, count, outVector(out, count * this.#data.dimension), accuracy);
   }
 

@@ -47,3 +47,41 @@ export const DEFAULT_ACCURACY: number = 1e-9;
  * ```
  */
 export const DEFAULT_TOLERANCE: number = 0.25;
+
+/**
+ * The largest magnitude of a coordinate, and of every power coefficient of a segment (the points, and the unit-step
+ * tangents h·m), that a spline accepts: 10¹⁰⁰. Within it every measurement is computed in plain doubles without
+ * overflow or underflow of its intermediate powers (the cube of a speed, |C′|³ ≤ (6·10¹⁰⁰)³ ≈ 2·10³⁰², is the
+ * largest), so lengths, nearest points, curvature and frames are right at any accepted scale (docs/design.md §5);
+ * beyond it construction throws a RangeError naming this limit, instead of measurements returning NaN, 0 or
+ * Infinity (coordinates ≥ about 10¹⁵⁴ square to Infinity).
+ * @example
+ * ```ts
+ * import { MAX_COORDINATE } from './constants.ts';
+ * MAX_COORDINATE; // 1e100
+ * ```
+ */
+export const MAX_COORDINATE: number = 1e100;
+
+/**
+ * The most points one call samples (`sample`, `sampleByLength`, `KeyframeTrack.sample`): 10⁷, as
+ * `MAX_FLATTEN_POINTS`. A larger count throws a RangeError naming this limit before anything is allocated (2²⁸
+ * samples of a 3-D curve would be a 6 GB array).
+ * @example
+ * ```ts
+ * import { MAX_SAMPLES } from './constants.ts';
+ * MAX_SAMPLES; // 10_000_000
+ * ```
+ */
+export const MAX_SAMPLES: number = 10_000_000;
+
+/**
+ * The most points (or tangents) a spline, an interpolation or a point list accepts: 10⁷. A longer list, including an
+ * array-like with a huge `length`, throws a RangeError naming this limit before its entries are read.
+ * @example
+ * ```ts
+ * import { MAX_POINTS } from './constants.ts';
+ * MAX_POINTS; // 10_000_000
+ * ```
+ */
+export const MAX_POINTS: number = 10_000_000;

@@ -4,6 +4,7 @@
  * the readers (JSON documents) that build splines below it.
  * @module
  */
+import { MAX_COORDINATE } from '../base/constants.ts';
 import { arrayLike, describe, knownKeys, readKnots, readPoints } from '../base/validate.ts';
 import { createSplineData, type SplineData } from './spline-data.ts';
 
@@ -27,19 +28,68 @@ const CONSTRUCTOR_OPTIONS = ['points', 'tangents', 'inTangents', 'outTangents', 
 
 /**
  * Rejects data whose power coefficients overflow (finite input can still do so, e.g. tangents of 1e308 over a knot
- * interval of 10), so that no evaluation can return NaN or Infinity silently.
+ * interval of 10), or exceed {@link MAX_COORDINATE} in magnitude (the range in which every measurement is right,
+ * docs/design.md §5), so that no evaluation can return NaN or Infinity silently.
+ * @throws RangeError naming the segment and the coefficient.
  */
 export function checkFinite(data: SplineData): SplineData {
   const c = data.coefficients;
   for (let j = 0; j < c.length; j++) {
-    if (!Number.isFinite(c[j]!)) {
-      const segment = Math.floor(j / (4 * data.dimension));
+    const x = c[j]!;
+    if (Math.abs(x) <= MAX_COORDINATE) continue;
+    const segment = Math.floor(j / (4 * data.dimension));
+    if (!Number.isFinite(x)) {
       throw new RangeError(
-        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${c[j]})`,
+        `segment ${segment} overflows: its points, tangents and knot interval give a non-finite coefficient (${x})`,
+      );
+    }
+    throw new RangeError(
+      `segment ${segment} has a power coefficient ${x} beyond ±MAX_COORDINATE = ${MAX_COORDINATE}: its points or tangents (times the knot interval) are too large to measure reliably`,
+    );
+  }
+  return data;
+}
+
+/**
+ * Checks that `data` is well-formed {@link SplineData} (for `HermiteSpline.fromData`): an object with an integer
+ * `dimension` ≥ 1, `count` ≥ 2, a boolean `closed`, Float64Array `knots` (count, or count + 1 closed; finite and
+ * strictly increasing), `points`, `inTangents`, `outTangents` (count·dimension) and `coefficients` (4·dimension per
+ * segment), then {@link checkFinite}.
+ * @throws TypeError / RangeError naming the field and the value.
+ */
+export function checkSplineData(data: unknown): SplineData {
+  if (typeof data !== 'object' || data === null) {
+    throw new TypeError(`data must be SplineData (an object), got ${describe(data)}`);
+  }
+  const d = data as Partial<Record<keyof SplineData, unknown>>;
+  const { dimension, count, closed } = d;
+  if (typeof dimension !== 'number' || !Number.isInteger(dimension) || dimension < 1) {
+    throw new TypeError(`data must be SplineData: data.dimension must be an integer ≥ 1, got ${describe(dimension)}`);
+  }
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 2) {
+    throw new TypeError(`data must be SplineData: data.count must be an integer ≥ 2, got ${describe(count)}`);
+  }
+  if (typeof closed !== 'boolean') {
+    throw new TypeError(`data must be SplineData: data.closed must be a boolean, got ${describe(closed)}`);
+  }
+  const segments = closed ? count : count - 1;
+  const lengths: [keyof SplineData, number][] = [
+    ['knots', segments + 1],
+    ['points', count * dimension],
+    ['inTangents', count * dimension],
+    ['outTangents', count * dimension],
+    ['coefficients', 4 * segments * dimension],
+  ];
+  for (const [key, length] of lengths) {
+    const v = d[key];
+    if (!(v instanceof Float64Array) || v.length !== length) {
+      throw new TypeError(
+        `data must be SplineData: data.${key} must be a Float64Array of length ${length}, got ${describe(v)}`,
       );
     }
   }
-  return data;
+  readKnots(d.knots as Float64Array, 'data.knots', segments + 1);
+  return checkFinite(data as SplineData);
 }
 
 /**

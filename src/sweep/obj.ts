@@ -4,7 +4,7 @@
  *   and `f` statements; indices are 1-based, negative ones count back from the end).
  * @module
  */
-import { describe } from '../base/validate.ts';
+import { describe, finiteNumber } from '../base/validate.ts';
 import { checkMesh, type Mesh } from './mesh.ts';
 
 /** The longest OBJ text {@link parseOBJ} accepts, 2²⁸ characters (256 MiB); longer input throws a RangeError. */
@@ -15,6 +15,7 @@ export const MAX_OBJ_LENGTH = 2 ** 28;
  * Math.fround(0.1), so that OBJ text round-trips `Float32Array`s exactly.
  */
 export function formatFloat32(x: number): string {
+  finiteNumber(x, 'x');
   if (x === 0) return '0';
   for (let digits = 1; digits <= 9; digits++) {
     const s = x.toPrecision(digits);
@@ -72,7 +73,7 @@ const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
  * every face uses equal triples i/i/i, vertex i is the i-th `v` line, so `parseOBJ(toOBJ(mesh))` equals `mesh`
  * exactly, unused vertices included.
  * @throws RangeError naming the line (1-based) and the statement: unknown statements, wrong numbers of values,
- *   non-numeric or non-finite values, faces that are not triangles or lack a `vt` or `vn` index, indices out of
+ *   non-numeric or non-finite values, values beyond float32 (which `Mesh` stores, so `toOBJ` could not write them), faces that are not triangles or lack a `vt` or `vn` index, indices out of
  *   range, and text longer than {@link MAX_OBJ_LENGTH}; TypeError if `text` is not a string.
  * @example
  * ```ts
@@ -105,6 +106,9 @@ export function parseOBJ(text: string): Mesh {
       return values.map((s) => {
         const x = Number(s);
         if (!NUMBER.test(s) || !Number.isFinite(x)) throw new RangeError(`${where}: '${s}' is not a finite number`);
+        if (!Number.isFinite(Math.fround(x))) {
+          throw new RangeError(`${where}: '${s}' is beyond the float32 range (±3.4028235e38) that meshes store`);
+        }
         return x;
       });
     };

@@ -8,10 +8,31 @@ import { nextIndex } from '../base/cyclic.ts';
 import { describe, knownKeys, numberInRange, oneOf, readKnots, readPoints, readVector } from '../base/validate.ts';
 import { norm } from '../math/vector.ts';
 import { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './index.ts';
-import type { ResolvedEnds, Tangents } from './types.ts';
+import type { EndCondition, ResolvedEnds, Tangents } from './types.ts';
 
-/** An end condition: natural (second derivative zero), closed, not-a-knot (natural method), or clamped tangents. */
-export type Ends = 'natural' | 'closed' | 'not-a-knot' | readonly [ArrayLike<number>, ArrayLike<number>];
+/**
+ * The condition at one end, as SciPy's `CubicSpline(bc_type=(start, end))` takes it: a tangent vector dP/du (SciPy
+ * `(1, value)`), `'natural'` (x″ = 0), `'not-a-knot'` (the natural method only), or `{ derivative: 1 | 2, value }`
+ * with a vector of the spline's dimension (SciPy `(1, value)` or `(2, value)`, per unit of u).
+ */
+export type EndSpec =
+  | ArrayLike<number>
+  | 'natural'
+  | 'not-a-knot'
+  | {
+      /** Which derivative is given: 1 (a tangent) or 2. */
+      readonly derivative: 1 | 2;
+      /** Its value, a vector of the spline's dimension, per unit of u (per unit of u squared for 2). */
+      readonly value: ArrayLike<number>;
+    };
+
+/**
+ * End conditions: natural (second derivative zero), closed, not-a-knot (natural method), the peers' phantom points
+ * (`'reflect'`: p₋₁ = 2p₀ − p₁ as three.js; `'duplicate'`: p₋₁ = p₀ as d3-shape and paper.js; the three-point rules
+ * catmull-rom, cardinal, kochanek-bartels and finite-difference), or one condition per end, `[start, end]`
+ * ({@link EndSpec}; two tangent vectors are the clamped ends).
+ */
+export type Ends = 'natural' | 'closed' | 'not-a-knot' | 'reflect' | 'duplicate' | readonly [EndSpec, EndSpec];
 
 /** Options of `HermiteSpline.interpolate`. See docs/design.md §4 and docs/formulas.md for each rule. */
 export interface InterpolateOptions {
@@ -48,10 +69,23 @@ export interface Interpolated {
  * Knots from chord lengths: u_0 = 0, u_{i+1} = u_i + |p_{i+1} − p_i|^α (and one more, back to p_0, when closed).
  * Yuksel, Schaefer & Keyser 2011 (docs/formulas.md F6): α = ½ is the only member of the family with no cusps or
  * self-intersections within a segment.
+ * @throws TypeError / RangeError naming the argument for points that are not a Float64Array of whole points, an α
+ *   that is not a number in [0, 1] (strings, booleans and arrays are not coerced), `closed` not a boolean.
  * @throws RangeError if α > 0 and two consecutive points coincide (or are so close that their knots round to the
  *   same value), since their knots would be equal.
  */
 export function alphaKnots(points: Float64Array, dimension: number, alpha: number, closed: boolean): Float64Array {
+  if (!(points instanceof Float64Array)) throw new TypeError(`points must be a Float64Array, got ${describe(points)}`);
+  if (typeof dimension !== 'number' || !Number.isInteger(dimension) || dimension < 1) {
+    throw new RangeError(`dimension must be an integer ≥ 1, got ${describe(dimension)}`);
+  }
+  if (points.length % dimension !== 0) {
+    throw new RangeError(`points.length ${points.length} is not a multiple of dimension ${dimension}`);
+  }
+  if (typeof alpha !== 'number') throw new TypeError(`alpha must be a finite number in [0, 1], got ${describe(alpha)}`);
+  if (!(alpha >= 0 && alpha <= 1))
+    throw new RangeError(`alpha must be a finite number in [0, 1], got ${describe(alpha)}`);
+  if (typeof closed !== 'boolean') throw new TypeError(`closed must be a boolean, got ${describe(closed)}`);
   const n = points.length / dimension;
   const segments = closed ? n : n - 1;
   const knots = new Float64Array(segments + 1);
@@ -70,6 +104,39 @@ export function alphaKnots(points: Float64Array, dimension: number, alpha: numbe
     }
   }
   return knots;
+}
+
+/** A tangent vector end (not a string and not a `{ derivative, value }` object). */
+function isTangent(v: unknown): boolean {
+  return typeof v === 'object' && v !== null && typeof (v as { length?: unknown }).length === 'number';
+}
+
+function clampedEnds(start: EndCondition, end: EndCondition): ResolvedEnds {
+  return {
+    kind: 'clamped',
+    start: (start as { value: Float64Array }).value,
+    end: (end as { value: Float64Array }).value,
+  };
+}
+
+const END_SPEC_KEYS = ['derivative', 'value'];
+
+/** Reads one end of `ends: [start, end]` ({@link EndSpec}). */
+function readEndSpec(v: unknown, name: string, dimension: number): EndCondition {
+  if (v === 'natural') return { kind: 'natural' };
+  if (v === 'not-a-knot') return { kind: 'not-a-knot' };
+  if (isTangent(v)) return { kind: 'derivative', order: 1, value: readVector(v, name, dimension) };
+  if (typeof v === 'object' && v !== null) {
+    knownKeys(v, name, END_SPEC_KEYS);
+    const { derivative, value } = v as { derivative?: unknown; value?: unknown };
+    if (derivative !== 1 && derivative !== 2) {
+      throw new RangeError(`${name}.derivative must be 1 or 2, got ${describe(derivative)}`);
+    }
+    return { kind: 'derivative', order: derivative, value: readVector(value, `${name}.value`, dimension) };
+  }
+  throw new RangeError(
+    `${name} must be a tangent vector, 'natural', 'not-a-knot' or { derivative: 1 | 2, value }, got ${describe(v)}`,
+  );
 }
 
 /** Validates the options, computes the knots and runs the tangent rule. */
@@ -109,19 +176,27 @@ export function interpolateData(points: ArrayLike<ArrayLike<number>>, options: I
   if (!closed && e !== undefined) {
     if (e === 'natural') ends = { kind: 'natural' };
     else if (e === 'not-a-knot') ends = { kind: 'not-a-knot' };
+    else if (e === 'reflect' || e === 'duplicate') ends = { kind: e, alpha: options.alpha ?? 0 };
     else if (typeof e === 'object' && e !== null && (e as ArrayLike<unknown>).length === 2) {
-      const pair = e as readonly [ArrayLike<number>, ArrayLike<number>];
-      ends = {
-        kind: 'clamped',
-        start: readVector(pair[0], 'options.ends[0]', dimension),
-        end: readVector(pair[1], 'options.ends[1]', dimension),
-      };
+      const pair = e as readonly [unknown, unknown];
+      const start = readEndSpec(pair[0], 'options.ends[0]', dimension);
+      const end = readEndSpec(pair[1], 'options.ends[1]', dimension);
+      ends = isTangent(pair[0]) && isTangent(pair[1]) ? clampedEnds(start, end) : { kind: 'per-end', start, end };
     } else {
       throw new RangeError(
-        `options.ends must be 'natural', 'closed', 'not-a-knot' or [startTangent, endTangent], got ${describe(e)}`,
+        `options.ends must be 'natural', 'closed', 'not-a-knot', 'reflect', 'duplicate' or [start, end] (each a tangent, 'natural', 'not-a-knot' or { derivative, value }), got ${describe(e)}`,
       );
     }
-    if (!rule.ends.includes(ends.kind)) {
+    if (ends.kind === 'per-end') {
+      for (const [i, c] of [ends.start, ends.end].entries()) {
+        const needs = c.kind === 'derivative' ? (c.order === 1 ? 'clamped' : 'natural') : c.kind;
+        if (!rule.ends.includes(needs)) {
+          throw new RangeError(
+            `options.ends[${i}] = ${describe((e as readonly unknown[])[i])} is not supported by method '${method}'`,
+          );
+        }
+      }
+    } else if (!rule.ends.includes(ends.kind)) {
       throw new RangeError(`options.ends = ${describe(e)} is not supported by method '${method}'`);
     }
   }

@@ -14,6 +14,20 @@ export interface PlainEnds {
   readonly kind: 'default' | 'natural' | 'not-a-knot';
 }
 
+/**
+ * Phantom-point ends of the three-point rules (catmull-rom, cardinal, kochanek-bartels, finite-difference): the end
+ * knot gets the rule's own formula with a phantom neighbour p₋₁ beyond it (and p_n at the other end).
+ * `'reflect'`: p₋₁ = 2p₀ − p₁ across a mirrored interval h₋₁ = h₀ (three.js `CatmullRomCurve3`), so its chord velocity
+ * is v₀. `'duplicate'`: p₋₁ = p₀ (d3-shape `curveCatmullRom`, paper.js `smooth('catmull-rom')`): a zero chord
+ * velocity across h₋₁ = |p₀ − p₋₁|^α = 0 when α > 0, and across h₋₁ = h₀ when α = 0 or the knots are given.
+ */
+export interface PhantomEnds {
+  /** `'reflect'` or `'duplicate'`. */
+  readonly kind: 'reflect' | 'duplicate';
+  /** The α the knots came from (0 for uniform or given knots). */
+  readonly alpha: number;
+}
+
 /** Clamped ends: the end tangents dP/du are given. */
 export interface ClampedEnds {
   /** Always `'clamped'`. */
@@ -24,8 +38,41 @@ export interface ClampedEnds {
   readonly end: Float64Array;
 }
 
+/**
+ * The condition at one end of an open spline, as SciPy's `CubicSpline(bc_type=(start, end))` takes it per end:
+ * x″ = 0 (`'natural'`, SciPy's `(2, 0)`), x‴ continuous across the second (second-to-last) knot (`'not-a-knot'`, the
+ * natural rule only), or a given first or second derivative (`(1, value)`, `(2, value)`), per unit of u.
+ */
+export type EndCondition =
+  | {
+      /** x″ = 0 at the end. */
+      readonly kind: 'natural';
+    }
+  | {
+      /** x‴ continuous across the second (second-to-last) knot. */
+      readonly kind: 'not-a-knot';
+    }
+  | {
+      /** A given derivative. */
+      readonly kind: 'derivative';
+      /** 1 (the tangent) or 2. */
+      readonly order: 1 | 2;
+      /** The derivative, of the spline's dimension. */
+      readonly value: Float64Array;
+    };
+
+/** A condition per end (`ends: [start, end]` with at least one end that is not a tangent vector). */
+export interface PerEnds {
+  /** Always `'per-end'`. */
+  readonly kind: 'per-end';
+  /** The condition at the first knot. */
+  readonly start: EndCondition;
+  /** The condition at the last knot. */
+  readonly end: EndCondition;
+}
+
 /** End conditions after parsing: what the `ends` option asked for. */
-export type ResolvedEnds = PlainEnds | ClampedEnds;
+export type ResolvedEnds = PlainEnds | ClampedEnds | PerEnds | PhantomEnds;
 
 /** The geometry a tangent rule works on. All arrays are flat and point-major. */
 export interface TangentProblem {
@@ -61,7 +108,11 @@ export interface TangentRule {
   readonly minPointsClosed: number;
   /** Rule-specific option keys, beyond the common `method`, `knots`, `alpha`, `ends` and `closed`. */
   readonly options: readonly string[];
-  /** The `ends` kinds the rule supports (`'default'` always). */
+  /**
+   * The `ends` kinds the rule supports (`'default'` always). `'per-end'` conditions are accepted when each end's kind
+   * is: `'natural'` and `{ derivative: 2 }` need `'natural'`, `{ derivative: 1 }` needs `'clamped'`, `'not-a-knot'`
+   * needs `'not-a-knot'` (`kernel.ts` `checkProblem`).
+   */
   readonly ends: readonly ResolvedEnds['kind'][];
   /**
    * Computes the tangents. `options` holds the caller's raw options; the rule validates its own keys and throws

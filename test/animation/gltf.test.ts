@@ -134,6 +134,41 @@ describe('glTF CUBICSPLINE (Appendix C)', () => {
       for (let j = 0; j < 3; j++) assertClose(track.value(tc)[j]!, expected[j]!, { abs: 5e-6 }, `t = ${tc}`);
     }
   });
+  test('CUBICSPLINE rotations from other exporters follow the spec (no hemisphere flip), and export writes them back', () => {
+    // The issue 15 repro as a file: keys (0, 0, 0, 1) and (0, 0, −√½, −√½), zero tangents. The spec gives
+    // normalize(½v0 + ½v1) = (0, 0, −0.9239, 0.3827) at t = ½ (a 225° turn), not the flipped 45°.
+    const h = Math.fround(Math.SQRT1_2);
+    const triplets = [
+      [0, 0, 0, 0],
+      [0, 0, 0, 1],
+      [0, 0, 0, 0],
+      [0, 0, 0, 0],
+      [0, 0, -h, -h],
+      [0, 0, 0, 0],
+    ];
+    const doc = handMadeGLTF([0, 1], triplets);
+    doc.animations[0].channels[0].target.path = 'rotation';
+    doc.accessors[1].type = 'VEC4';
+    const output = Float32Array.from(triplets.flat());
+    const input = Float32Array.of(0, 1);
+    const bytes = Buffer.concat([Buffer.from(input.buffer), Buffer.from(output.buffer)]);
+    doc.bufferViews[1].byteLength = output.byteLength;
+    doc.buffers[0] = {
+      byteLength: bytes.length,
+      uri: `data:application/octet-stream;base64,${bytes.toString('base64')}`,
+    };
+    const track = importGLTF(doc).tracks.get('box/rotation')!;
+    const mid = [0, 0, -h / 2, 1 / 2 - h / 2];
+    const r = Math.hypot(...mid);
+    // One normalization of exact halves: a few ulps; 1e-15.
+    for (let j = 0; j < 4; j++) assertClose(track.value(0.5)[j]!, mid[j]! / r, { abs: 1e-15 }, `value(0.5)[${j}]`);
+    // Export writes what was given: the same float32 triplets, bit for bit.
+    const back = exportGLTF(importGLTF(doc), { format: 'gltf' }) as Json;
+    expect(floats(back, back.animations[0].samplers[0].output)).toEqual(Array.from(output));
+    // And the round trip of unflipped data evaluates identically.
+    const again = importGLTF(back).tracks.get('box/rotation')!;
+    for (let s = 0; s <= 20; s++) expect(Array.from(again.value(s / 20))).toEqual(Array.from(track.value(s / 20)));
+  });
 });
 
 describe('glTF round trips', () => {
@@ -171,7 +206,7 @@ describe('glTF round trips', () => {
           for (let j = 0; j < p.length; j++) {
             // float32 rounds times by ≤ 6e-8·|t| ≤ 4e-7 s, which moves a value by |velocity| × that, plus 6e-8 relative
             // on values and tangents (·h ≤ 1 s): bound 4e-7·|v′| + 1e-7·(1 + |x| + |m|). A wrong tangent scaling would be
-            // off by O(0.1). Keys are stored hemisphere-consistent on both sides, so rotations compare componentwise.
+            // off by O(0.1). Keys are stored as given on both sides (never flipped), so rotations compare componentwise.
             const v = Math.abs(original.velocity(x)[j]!);
             assertClose(
               q[j]!,
@@ -360,7 +395,7 @@ describe('glTF errors', () => {
           d.buffers[0].uri = 'anim.bin';
         }),
       RangeError,
-      /buffers\[0\].uri "anim.bin" is not a base64 data: URI/,
+      /buffers\[0\].uri "anim.bin" is an external file: pass options.resolveURI/,
     ],
     [
       'sparse accessor',
@@ -475,5 +510,53 @@ describe('glTF errors', () => {
     expect(() => exportGLTF({} as never)).toThrow(TypeError);
     expect(() => exportGLTF(new Clip({ tracks: {} }))).toThrow(/the clip has no tracks/);
     expect(() => exportGLTF(t({}), { format: 'obj' as never })).toThrow(/options.format must be 'glb' or 'gltf'/);
+  });
+});
+
+describe('glTF external buffers and size checks (issue 15 items 2 and 3)', () => {
+  const times = [0, 0.5, 1];
+  const triplets = Array.from({ length: 9 }, (_, i) => [i, -i, 0.5 * i]);
+  test('a .gltf with a separate .bin reads through resolveURI, and evaluates as the embedded one', () => {
+    const embedded = handMadeGLTF(times, triplets);
+    const bytes = Buffer.from(embedded.buffers[0].uri.split(',')[1], 'base64');
+    const external = structuredClone(embedded);
+    external.buffers[0].uri = 'anim%20data.bin';
+    const asked: string[] = [];
+    const clip = importGLTF(external, {
+      resolveURI: (uri) => {
+        asked.push(uri);
+        return new Uint8Array(bytes);
+      },
+    });
+    expect(asked).toEqual(['anim%20data.bin']); // the uri as written, once
+    const a = clip.tracks.get('box/translation')!;
+    const b = importGLTF(embedded).tracks.get('box/translation')!;
+    for (const x of [0, 0.3, 0.5, 0.9, 1]) expect(Array.from(a.value(x))).toEqual(Array.from(b.value(x)));
+    // Without resolveURI the error names the URI (the importer never fetches anything).
+    expect(() => importGLTF(external)).toThrow(/buffers\[0\]\.uri "anim%20data\.bin" .*resolveURI/);
+    // A resolver that returns something else, or too few bytes: errors naming the URI.
+    expect(() => importGLTF(external, { resolveURI: () => 'bytes' as never })).toThrow(
+      /resolveURI\("anim%20data\.bin"\) must return a Uint8Array, got "bytes"/,
+    );
+    expect(() => importGLTF(external, { resolveURI: () => new Uint8Array(3) })).toThrow(
+      /buffers\[0\]\.byteLength is \d+ but its data holds only 3 bytes/,
+    );
+    expect(() => importGLTF(external, { resolveURI: 5 as never })).toThrow(/options\.resolveURI must be a function/);
+  });
+
+  test('an accessor whose count exceeds its bufferView, or the documented limit, is rejected before allocation', () => {
+    // The issue's file: 734 bytes of .gltf whose output accessor claims count 2^28 without a bufferView (6.4 GB of
+    // doubles if allocated).
+    const doc = handMadeGLTF(times, triplets);
+    doc.accessors[1].count = 2 ** 28;
+    delete doc.accessors[1].bufferView;
+    expect(() => importGLTF(doc)).toThrow(
+      /accessors\[1\]: count 268435456 × 3 components exceeds MAX_GLTF_ACCESSOR_VALUES = 33554432/,
+    );
+    const viewed = handMadeGLTF(times, triplets);
+    viewed.accessors[1].count = 2 ** 22;
+    expect(() => importGLTF(viewed)).toThrow(
+      /accessors\[1\]: count 4194304 × stride 12 from byteOffset 0 needs 50331648 bytes, but bufferViews\[1\]\.byteLength is 108/,
+    );
   });
 });

@@ -46,7 +46,10 @@ describe('intersections, many random cases (heavy)', () => {
         const roots = oracleIntersections(pieces(a, 1).bez, pieces(b, 1).bez, d, 1e-6);
         expect(found.length, `trial ${trial}`).toBe(roots.length);
         for (const root of roots) {
-          expect(found.some((f) => dist(f.point, root.point) <= accuracy), `trial ${trial}: missed`).toBe(true);
+          expect(
+            found.some((f) => dist(f.point, root.point) <= accuracy),
+            `trial ${trial}: missed`,
+          ).toBe(true);
         }
       }
     });
@@ -71,7 +74,10 @@ describe('intersections, many random cases (heavy)', () => {
         total += roots.length;
         expect(found.length, `trial ${trial}`).toBe(roots.length);
         for (const root of roots) {
-          expect(found.some((f) => dist(f.point, root.point) <= accuracy), `trial ${trial}: missed`).toBe(true);
+          expect(
+            found.some((f) => dist(f.point, root.point) <= accuracy),
+            `trial ${trial}: missed`,
+          ).toBe(true);
         }
         for (const f of found) expect(f.ua).toBeLessThan(f.ub);
       }
