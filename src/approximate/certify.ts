@@ -61,9 +61,17 @@ export function powerAt(c: Float64Array, s: number, out: Float64Array): void {
  * A parameter s in [lo, hi] near the foot of (qx, qy) on the cubic of power coefficients `c`: Newton steps on
  * (A − q)·A′ = 0 from `guess`, clamped to [lo, hi]. Not rigorous (callers only use it to pick nodes).
  */
-export function footOnPower(c: Float64Array, qx: number, qy: number, guess: number, lo: number, hi: number): number {
+export function footOnPower(
+  c: Float64Array,
+  qx: number,
+  qy: number,
+  guess: number,
+  lo: number,
+  hi: number,
+  steps = 6,
+): number {
   let s = guess;
-  for (let it = 0; it < 6; it++) {
+  for (let it = 0; it < steps; it++) {
     const x = c[0]! + s * (c[1]! + s * (c[2]! + s * c[3]!)) - qx;
     const y = c[4]! + s * (c[5]! + s * (c[6]! + s * c[7]!)) - qy;
     const dx = c[1]! + s * (2 * c[2]! + 3 * s * c[3]!);
@@ -153,7 +161,9 @@ export function certify(
       const ds = sb - sa;
       const dt = tb - ta;
       const bound =
-        e + (ds * ds * Math.max(accel(c, sa), accel(c, sb))) / 8 + (dt * dt * target.bound2(Math.min(ta, tb), Math.max(ta, tb))) / 8;
+        e +
+        (ds * ds * Math.max(accel(c, sa), accel(c, sb))) / 8 +
+        (dt * dt * target.bound2(Math.min(ta, tb), Math.max(ta, tb))) / 8;
       if (bound <= tolerance) {
         if (bound > worst) worst = bound;
         continue;

@@ -48,7 +48,8 @@ function tryFit(
   target.point(j, at);
   a[2] = at[0]!;
   a[3] = at[1]!;
-  const per = target.samplesPerPiece + 1;
+  // At least 6 samples, so that short spans are not under-determined.
+  const per = Math.max(target.samplesPerPiece + 1, Math.ceil(7 / (j - i)));
   const total = (j - i) * per - 1;
   const stride = Math.max(1, Math.ceil(total / MAX_FIT_SAMPLES));
   const n = Math.floor(total / stride);
@@ -150,7 +151,8 @@ export function fitChain(
     const fixed = target.directionAt ? (k: number) => target.directionAt!(k) : null;
     const start = fixed ? fixed(i) : dir;
     const last = (j: number) => (fixed ? fixed(j) : j === m ? endDir : null);
-    const good0 = tryFit(target, i, i + 1, start, last(i + 1), tol, breaks) ?? safeCubic(target, i, start, last(i + 1), tol);
+    const good0 =
+      tryFit(target, i, i + 1, start, last(i + 1), tol, breaks) ?? safeCubic(target, i, start, last(i + 1), tol);
     if (!good0) throw new RangeError(`cannot certify the tolerance ${describe(tol)} at piece ${i} (rounding limit)`);
     let good = good0;
     let goodJ = i + 1;

@@ -54,7 +54,11 @@ export class CubicList {
  * between two cubics takes the first one's end point. Closed: the last end point is dropped (it is the first start
  * point up to rounding) and the closing segment runs back to point 0.
  */
-export function cubicsToSplineData(list: CubicList, ranges: readonly (readonly [number, number])[], closed: boolean): SplineData {
+export function cubicsToSplineData(
+  list: CubicList,
+  ranges: readonly (readonly [number, number])[],
+  closed: boolean,
+): SplineData {
   let total = 0;
   for (const [a, b] of ranges) total += b - a;
   if (total < 1) throw new RangeError(`an approximation produced no segment, got ${describe(total)}`);

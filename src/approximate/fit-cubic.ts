@@ -161,7 +161,7 @@ export function fitCubic(
       a[7] = unknowns[n0 + 1]!;
     }
     cubicPower(a, power);
-    for (let j = 0; j < count; j++) s[j] = footOnPower(power, q[2 * j]!, q[2 * j + 1]!, s[j]!, 0, 1);
+    for (let j = 0; j < count; j++) s[j] = footOnPower(power, q[2 * j]!, q[2 * j + 1]!, s[j]!, 0, 1, 3);
   }
   cubicPower(a, power);
   let worst = 0;

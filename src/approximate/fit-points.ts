@@ -6,7 +6,7 @@
 import { describe, finiteNumber, readPoints } from '../base/validate.ts';
 import type { SplineData } from '../core/spline-data.ts';
 import type { Target } from './certify.ts';
-import { fitChain, type ChainTarget } from './chain-fit.ts';
+import { type ChainTarget, fitChain } from './chain-fit.ts';
 import { CubicList, cubicsToSplineData } from './cubic-list.ts';
 import { checkTolerance } from './offset.ts';
 
@@ -106,6 +106,7 @@ export function fitPointsData(points: unknown, options: FitPointsOptions): Splin
   }
   cuts.push(n - 1);
   const list = new CubicList();
-  for (let r = 0; r + 1 < cuts.length; r++) fitChain(new PolylineTarget(xy, cuts[r]!, cuts[r + 1]!), tol, null, null, list);
+  for (let r = 0; r + 1 < cuts.length; r++)
+    fitChain(new PolylineTarget(xy, cuts[r]!, cuts[r + 1]!), tol, null, null, list);
   return cubicsToSplineData(list, [[0, list.count]], false);
 }

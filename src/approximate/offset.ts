@@ -33,7 +33,6 @@ export interface OffsetData {
   bound: number;
 }
 
-export const STATS = { fits: 0, certFail: 0 };
 /** Samples per fit (interior points of the target piece). */
 const FIT_SAMPLES = 10;
 /** Grid cells per piece when looking for sign changes of 1 − d·κ. */
@@ -65,7 +64,12 @@ export function coordinateScale(data: SplineData): number {
   for (let s = 0; s < segmentCountOf(data); s++) {
     for (let k = 0; k < 2; k++) {
       const o = (s * 2 + k) * 4;
-      m = Math.max(m, Math.abs(c[o]!), Math.abs(c[o]! + c[o + 1]! / 3), Math.abs(c[o]! + c[o + 1]! + c[o + 2]! + c[o + 3]!));
+      m = Math.max(
+        m,
+        Math.abs(c[o]!),
+        Math.abs(c[o]! + c[o + 1]! / 3),
+        Math.abs(c[o]! + c[o + 1]! + c[o + 2]! + c[o + 3]!),
+      );
     }
   }
   return m;
@@ -80,17 +84,13 @@ const u0 = new Float64Array(2);
 const u1 = new Float64Array(2);
 
 /** Whether two unit directions agree to 1e-9 rad (the offset is continuous across their knot). */
-function sameDirection(a: readonly [number, number], b: readonly [number, number]): boolean {
+export function sameDirection(a: readonly [number, number], b: readonly [number, number]): boolean {
   return a[0] * b[0] + a[1] * b[1] > 0 && Math.abs(a[0] * b[1] - a[1] * b[0]) <= 1e-9;
 }
 
 /** The zeros of p′ on [0, 1] of segment coefficients c: ends and interior minima of |p′|² with |p′| ≈ 0. */
 function speedZeros(c: Float64Array): number[] {
-  const scale = Math.max(
-    Math.hypot(c[1]!, c[5]!),
-    Math.hypot(2 * c[2]!, 2 * c[6]!),
-    Math.hypot(3 * c[3]!, 3 * c[7]!),
-  );
+  const scale = Math.max(Math.hypot(c[1]!, c[5]!), Math.hypot(2 * c[2]!, 2 * c[6]!), Math.hypot(3 * c[3]!, 3 * c[7]!));
   const speed = (t: number) =>
     Math.hypot(c[1]! + t * (2 * c[2]! + 3 * t * c[3]!), c[5]! + t * (2 * c[6]! + 3 * t * c[7]!));
   const zeros: number[] = [];
@@ -135,7 +135,7 @@ function cuspsIn(target: OffsetTarget, a: number, b: number): number[] {
       for (let it = 0; it < 60 && hi - lo > 1e-16; it++) {
         const mid = 0.5 * (lo + hi);
         const fm = f(mid);
-        if ((fm < 0) === (flo < 0)) {
+        if (fm < 0 === flo < 0) {
           lo = mid;
           flo = fm;
         } else hi = mid;
@@ -196,13 +196,17 @@ function approximatePiece(
     for (let j = 0; j < FIT_SAMPLES; j++) params[j] = (j + 1) / (FIT_SAMPLES + 1);
     // At a cusp of the offset the tangent direction is left free: the offset there is y ∝ x^(3/2), which a cubic
     // matches with a free (short) end tangent, not with the exact direction (the knot is G0 anyway).
-    const estimate = fitCubic(cubic, samples, params, FIT_SAMPLES, cuspA && t0 === a ? null : d0, cuspB && t1 === b ? null : d1);
+    const estimate = fitCubic(
+      cubic,
+      samples,
+      params,
+      FIT_SAMPLES,
+      cuspA && t0 === a ? null : d0,
+      cuspB && t1 === b ? null : d1,
+    );
     let parts = 2;
-    STATS.fits++;
-    if (process.env.DBG) console.log("fit", t0, t1, estimate, Array.from(cubic));
     if (estimate <= CERTIFY_SHARE * tol) {
       const bound = certify(cubic, target, t0, t1, [], tol);
-      if (!(bound <= tol)) STATS.certFail++;
       if (bound <= tol) {
         list.push(cubic);
         if (bound > worst) worst = bound;
@@ -220,6 +224,82 @@ function approximatePiece(
   return worst;
 }
 
+/** A jump of the normal between two runs of the offset: at source point `pivot`, direction `uIn` → `uOut`. */
+export interface OffsetJump {
+  segment: number;
+  t: number;
+  pivot: [number, number];
+  uIn: [number, number];
+  uOut: [number, number];
+}
+
+/** The offset in raw order: cubics in `list`, runs [start, end) between jumps (jump k starts run k + 1). */
+export interface OffsetRuns {
+  list: CubicList;
+  runs: [number, number][];
+  jumps: OffsetJump[];
+  cusps: OffsetCusp[];
+  bound: number;
+  /** For a closed spline: the directions at the start and the end (the closing knot), if any piece was made. */
+  firstDir: [number, number] | null;
+  lastDir: [number, number] | null;
+}
+
+/** The offset's cubics by runs (see {@link offsetData}); `tol` already checked. */
+export function offsetRuns(data: SplineData, d: number, tol: number): OffsetRuns {
+  const list = new CubicList();
+  const runs: [number, number][] = [];
+  const cusps: OffsetCusp[] = [];
+  const jumps: OffsetJump[] = [];
+  const segments = segmentCountOf(data);
+  let runStart = 0;
+  let bound = 0;
+  let lastDir: [number, number] | null = null;
+  let firstDir: [number, number] | null = null;
+  const c = new Float64Array(8);
+  const g = (target: OffsetTarget, k: number, m: number) =>
+    target.g[3 * k]! + m * (target.g[3 * k + 1]! + m * target.g[3 * k + 2]!);
+  for (let s = 0; s < segments; s++) {
+    const base = s * 8;
+    for (let j = 0; j < 8; j++) c[j] = data.coefficients[base + j]!;
+    const zeros = speedZeros(c);
+    const ends = [0, ...zeros.filter((z) => z > 0 && z < 1), 1];
+    const target = new OffsetTarget(c, d);
+    for (let e = 0; e + 1 < ends.length; e++) {
+      const a = ends[e]!;
+      const b = ends[e + 1]!;
+      const m = 0.5 * (a + b);
+      target.reset(
+        zeros.filter((z) => z === a || z === b),
+        m,
+      );
+      if (!(Math.hypot(g(target, 0, m), g(target, 1, m)) > 0)) continue; // A point segment: no direction, no offset.
+      target.direction(a, u0);
+      const here: [number, number] = [u0[0]!, u0[1]!];
+      if (!firstDir) firstDir = here;
+      if (lastDir && !sameDirection(here, lastDir)) {
+        if (list.count > runStart) runs.push([runStart, list.count]);
+        runStart = list.count;
+        const px = c[0]! + a * (c[1]! + a * (c[2]! + a * c[3]!));
+        const py = c[4]! + a * (c[5]! + a * (c[6]! + a * c[7]!));
+        jumps.push({ segment: s, t: a, pivot: [px, py], uIn: lastDir, uOut: here });
+      }
+      const inner = cuspsIn(target, a, b);
+      const cuts = [a, ...inner, b];
+      for (let k = 0; k + 1 < cuts.length; k++) {
+        if (k > 0) cusps.push({ subpath: runs.length, knot: list.count - runStart, segment: s, t: cuts[k]! });
+        const sign = target.cuspFunction(0.5 * (cuts[k]! + cuts[k + 1]!)) >= 0 ? 1 : -1;
+        const piece = approximatePiece(list, target, cuts[k]!, cuts[k + 1]!, sign, tol, k > 0, k + 2 < cuts.length);
+        bound = Math.max(bound, piece);
+      }
+      target.direction(b, u1);
+      lastDir = [u1[0]!, u1[1]!];
+    }
+  }
+  if (list.count > runStart) runs.push([runStart, list.count]);
+  return { list, runs, jumps, cusps, bound, firstDir, lastDir };
+}
+
 /**
  * The offset of a planar spline by signed `distance` d, within `tolerance` (Hausdorff, both directions, proven by
  * `certify`, docs/approximation.md §1–2) of the target set {p(t) + d·n(t)} over every segment. The result's knots are
@@ -235,52 +315,8 @@ export function offsetData(data: SplineData, distance: number, tolerance: number
   checkPlanar(data, 'offset');
   const d = finiteNumber(distance, 'distance');
   const tol = checkTolerance(tolerance, coordinateScale(data) + Math.abs(d));
-  const list = new CubicList();
-  const runs: [number, number][] = [];
-  const cusps: OffsetCusp[] = [];
-  const jumps: { segment: number; t: number }[] = [];
-  const segments = segmentCountOf(data);
-  let runStart = 0;
-  let bound = 0;
-  let lastDir: [number, number] | null = null;
-  let firstDir: [number, number] | null = null;
-  const c = new Float64Array(8);
-  for (let s = 0; s < segments; s++) {
-    const base = s * 8;
-    for (let j = 0; j < 8; j++) c[j] = data.coefficients[base + j]!;
-    const zeros = speedZeros(c);
-    const ends = [0, ...zeros.filter((z) => z > 0 && z < 1), 1];
-    const target = new OffsetTarget(c, d);
-    for (let e = 0; e + 1 < ends.length; e++) {
-      const a = ends[e]!;
-      const b = ends[e + 1]!;
-      const at = zeros.filter((z) => z === a || z === b);
-      target.reset(at, 0.5 * (a + b));
-      const gm = Math.hypot(...[0, 1].map((k) => {
-        const g = target.g;
-        const m = 0.5 * (a + b);
-        return g[3 * k]! + m * (g[3 * k + 1]! + m * g[3 * k + 2]!);
-      }));
-      if (!(gm > 0)) continue; // A point segment: no direction, no offset.
-      target.direction(a, u0);
-      if (!firstDir) firstDir = [u0[0]!, u0[1]!];
-      if (lastDir && !sameDirection([u0[0]!, u0[1]!], lastDir)) {
-        if (list.count > runStart) runs.push([runStart, list.count]);
-        runStart = list.count;
-        jumps.push({ segment: s, t: a });
-      }
-      const inner = cuspsIn(target, a, b);
-      const cuts = [a, ...inner, b];
-      for (let k = 0; k + 1 < cuts.length; k++) {
-        if (k > 0) cusps.push({ subpath: runs.length, knot: list.count - runStart, segment: s, t: cuts[k]! });
-        const sign = target.cuspFunction(0.5 * (cuts[k]! + cuts[k + 1]!)) >= 0 ? 1 : -1;
-        bound = Math.max(bound, approximatePiece(list, target, cuts[k]!, cuts[k + 1]!, sign, tol, k > 0, k + 2 < cuts.length));
-      }
-      target.direction(b, u1);
-      lastDir = [u1[0]!, u1[1]!];
-    }
-  }
-  if (list.count > runStart) runs.push([runStart, list.count]);
+  const { list, runs, jumps: raw, cusps, bound, firstDir, lastDir } = offsetRuns(data, d, tol);
+  const jumps = raw.map(({ segment, t }) => ({ segment, t }));
   const subpaths: SplineData[] = [];
   if (data.closed && runs.length > 0 && firstDir && lastDir) {
     const closes = sameDirection(firstDir, lastDir);

@@ -4,11 +4,11 @@
  * @module
  */
 import { nextIndex } from '../base/cyclic.ts';
-import { checkPlanar } from '../core/path-sink.ts';
 import { classifyJoin } from '../core/continuity.ts';
+import { checkPlanar } from '../core/path-sink.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
 import type { Cubic, Target } from './certify.ts';
-import { fitChain, type ChainTarget } from './chain-fit.ts';
+import { type ChainTarget, fitChain } from './chain-fit.ts';
 import { CubicList, cubicsToSplineData } from './cubic-list.ts';
 import { checkTolerance, coordinateScale } from './offset.ts';
 
@@ -84,8 +84,18 @@ class SplineTarget implements Target, ChainTarget {
     for (let order = 1; order <= 3; order++) {
       // p′, then p″·(±1), then p‴: the first non-zero derivative gives the direction of travel.
       const sign = end && order === 2 ? -1 : 1;
-      const x = order === 1 ? c[o + 1]! + t * (2 * c[o + 2]! + 3 * t * c[o + 3]!) : order === 2 ? sign * (2 * c[o + 2]! + 6 * t * c[o + 3]!) : 6 * c[o + 3]!;
-      const y = order === 1 ? c[o + 5]! + t * (2 * c[o + 6]! + 3 * t * c[o + 7]!) : order === 2 ? sign * (2 * c[o + 6]! + 6 * t * c[o + 7]!) : 6 * c[o + 7]!;
+      const x =
+        order === 1
+          ? c[o + 1]! + t * (2 * c[o + 2]! + 3 * t * c[o + 3]!)
+          : order === 2
+            ? sign * (2 * c[o + 2]! + 6 * t * c[o + 3]!)
+            : 6 * c[o + 3]!;
+      const y =
+        order === 1
+          ? c[o + 5]! + t * (2 * c[o + 6]! + 3 * t * c[o + 7]!)
+          : order === 2
+            ? sign * (2 * c[o + 6]! + 6 * t * c[o + 7]!)
+            : 6 * c[o + 7]!;
       const len = Math.hypot(x, y);
       if (len > 0) return [x / len, y / len];
     }
