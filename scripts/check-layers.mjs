@@ -31,6 +31,7 @@ const SRC_ROOT_FILES = new Set([
   'hermite-segment.ts',
   'hermite-document.ts',
   'hermite-path.ts',
+  'approximations.ts',
   'index.ts',
 ]);
 

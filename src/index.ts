@@ -58,7 +58,20 @@ export {
   webAnimationTiming,
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
+export { MAX_APPROXIMATION_SEGMENTS } from './approximate/cubic-list.ts';
+export { DEFAULT_CORNER_ANGLE, type FitPointsOptions, MAX_FIT_POINTS } from './approximate/fit-points.ts';
 export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
+export type { OffsetCusp } from './approximate/offset.ts';
+export { DEFAULT_MITER_LIMIT, STROKE_CAPS, STROKE_JOINS, type StrokeOptions } from './approximate/stroke.ts';
+export {
+  fitPoints,
+  type OffsetOptions,
+  type OffsetReport,
+  offset,
+  offsetReport,
+  simplify,
+  strokeOutline,
+} from './approximations.ts';
 export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE } from './base/constants.ts';
 export {
   B_SPLINE,
