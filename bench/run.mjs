@@ -27,6 +27,7 @@ const WORKLOADS = [
   ['W6', 'w6-svg.mjs'],
   ['W7', 'w7-editor.mjs'],
   ['A1', 'a1-playback.mjs'],
+  ['X1', 'x1-approximate.mjs'],
 ];
 
 const args = process.argv.slice(2);
