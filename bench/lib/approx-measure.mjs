@@ -1,8 +1,8 @@
 // Independent error measures for the approximation workload (X1), written without the library's certificates:
 // curves are cubic Béziers (8 numbers each, flat), evaluated here in plain doubles.
 // - Directed distance from a set of cubics to the exact offset set {p(t) + d·n(t)} of the source Béziers: each cubic
-//   sampled at 48 points; each sample projected onto the offset of every source segment whose box (± |d| ± reach)
-//   holds it: a 64-cell scan plus Newton steps from the two best cells, then golden-section refinement of the worst
+//   sampled at 48 points; each sample projected onto the offset of the source segments whose box (± |d| ± reach)
+//   holds it: a 128-cell scan, then golden-section search in the two best cells, then golden-section refinement of the worst
 //   sample between its neighbours.
 // - The reverse: each source segment's offset sampled at 96 points, projected onto the candidate cubics likewise.
 // - For fits: the polyline instead of the offset (exact point-to-edge distances one way, edge samples projected onto
@@ -10,7 +10,7 @@
 // Every figure is a distance between actual points of the two curves found by search, so it can only underestimate
 // the true Hausdorff distance by what the search misses between samples (both curves are smooth between knots).
 
-const GRID = 16;
+const GRID = 128;
 
 function bez(b, o, t, out) {
   const s = 1 - t;
@@ -102,7 +102,15 @@ function index(family, reach) {
       }
     }
   });
-  return (x, y) => cells.get(Math.floor(x / cell) * 1e7 + Math.floor(y / cell)) ?? [];
+  const find = (x, y) => cells.get(Math.floor(x / cell) * 1e7 + Math.floor(y / cell)) ?? [];
+  find.boxes = boxes;
+  return find;
+}
+
+function boxDistance(b, x, y) {
+  const dx = Math.max(b[0] - x, 0, x - b[2]);
+  const dy = Math.max(b[1] - y, 0, y - b[3]);
+  return Math.hypot(dx, dy);
 }
 
 const p = [0, 0];
@@ -153,8 +161,18 @@ export function directed(X, Y, reach, samplesPerCurve) {
     for (let j = 0; j <= samplesPerCurve; j++) {
       X.point(i, j / samplesPerCurve, q);
       let best = reach;
-      for (const k of find(q[0], q[1])) best = Math.min(best, distanceTo(Y, k, q[0], q[1]));
-      worst = Math.max(worst, best);
+      // Nearest boxes first; a box farther than the best distance so far cannot hold a nearer point.
+      const cand = find(q[0], q[1])
+        .map((k) => [boxDistance(find.boxes[k], q[0], q[1]), k])
+        .sort((a, b) => a[0] - b[0]);
+      for (const [bd, k] of cand) {
+        if (bd >= best) break;
+        best = Math.min(best, distanceTo(Y, k, q[0], q[1]));
+      }
+      if (best > worst) {
+        worst = best;
+        directed.where = [i, j / samplesPerCurve, q[0], q[1]];
+      }
     }
   }
   return worst;

@@ -7,7 +7,7 @@ import { nextIndex } from '../base/cyclic.ts';
 import { classifyJoin } from '../core/continuity.ts';
 import { checkPlanar } from '../core/path-sink.ts';
 import { type SplineData, segmentCountOf } from '../core/spline-data.ts';
-import type { Cubic, Target } from './certify.ts';
+import { type Cubic, footOnPower, type Target } from './certify.ts';
 import { type ChainTarget, fitChain } from './chain-fit.ts';
 import { CubicList, cubicsToSplineData } from './cubic-list.ts';
 import { checkTolerance, coordinateScale } from './offset.ts';
@@ -47,23 +47,10 @@ class SplineTarget implements Target, ChainTarget {
 
   foot(qx: number, qy: number, guess: number, lo: number, hi: number): number {
     const k = Math.min(this.pieces - 1, Math.max(0, Math.floor(lo)));
-    const c = this.data.coefficients;
     const o = this.#segment(k) * 8;
-    let t = Math.min(hi, Math.max(lo, guess)) - k;
-    for (let it = 0; it < 6; it++) {
-      const x = c[o]! + t * (c[o + 1]! + t * (c[o + 2]! + t * c[o + 3]!)) - qx;
-      const y = c[o + 4]! + t * (c[o + 5]! + t * (c[o + 6]! + t * c[o + 7]!)) - qy;
-      const dx = c[o + 1]! + t * (2 * c[o + 2]! + 3 * t * c[o + 3]!);
-      const dy = c[o + 5]! + t * (2 * c[o + 6]! + 3 * t * c[o + 7]!);
-      const ddx = 2 * c[o + 2]! + 6 * t * c[o + 3]!;
-      const ddy = 2 * c[o + 6]! + 6 * t * c[o + 7]!;
-      const h = dx * dx + dy * dy + x * ddx + y * ddy;
-      const step = (x * dx + y * dy) / (h > 0 ? h : dx * dx + dy * dy || 1);
-      const next = Math.min(hi - k, Math.max(lo - k, t - step));
-      if (!Number.isFinite(next) || Math.abs(next - t) <= 1e-15) break;
-      t = next;
-    }
-    return k + t;
+    // The segment's power coefficients are laid out as footOnPower wants them: x0…x3, y0…y3.
+    const c = this.data.coefficients.subarray(o, o + 8);
+    return k + footOnPower(c, qx, qy, Math.min(hi, Math.max(lo, guess)) - k, lo - k, hi - k);
   }
 
   /** |p″| on [a, b] inside one segment: p″ is affine in t, so its norm is largest at an end. */
