@@ -123,7 +123,7 @@ export async function run({ quick, timing }) {
     for (const method of ['fit_to_bezpath', 'fit_to_bezpath_opt']) {
       const k = kurboFit?.results.find((r) => r.tolerance === tol && r.method === method);
       if (!k) continue;
-      const ke = hausdorffBoth(bezierFamily(Float64Array.from(k.cubics)), poly, 1e3 * tol);
+      const ke = hausdorffBoth(bezierFamily(Float64Array.from(k.cubics)), poly, Math.min(1e3 * tol, 0.02));
       goals.push(verdict(`segments ≤ ${method}'s: ${count(ours)} vs ${k.count}`, count(ours) <= k.count));
       met &&= count(ours) <= k.count;
       if (method === 'fit_to_bezpath_opt') {
@@ -146,7 +146,7 @@ export async function run({ quick, timing }) {
       path.curves.forEach((c, i) => {
         pb.set(c.getValues(), 8 * i);
       });
-      const pe = hausdorffBoth(bezierFamily(pb), poly, 1e3 * tol);
+      const pe = hausdorffBoth(bezierFamily(pb), poly, Math.min(1e3 * tol, 0.02));
       peerRows.push({
         library: `paper ${versionOf('paper')} (Path.simplify(${sig(tol * tol)}), one call)`,
         throughput: `${ms(pms)}, ${count(pb)} cubics`,
