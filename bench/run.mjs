@@ -30,6 +30,7 @@ const WORKLOADS = [
   ['W8', 'w8-parsesvg.mjs'],
   ['W9', 'w9-svg-path-data.mjs'],
   ['I1', 'i1-intersect.mjs'],
+  ['X1', 'x1-approximate.mjs'],
 ];
 
 const args = process.argv.slice(2);

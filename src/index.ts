@@ -59,7 +59,20 @@ export {
   webAnimationTiming,
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
+export { MAX_APPROXIMATION_SEGMENTS } from './approximate/cubic-list.ts';
+export { DEFAULT_CORNER_ANGLE, type FitPointsOptions, MAX_FIT_POINTS } from './approximate/fit-points.ts';
 export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
+export type { OffsetCusp } from './approximate/offset.ts';
+export { DEFAULT_MITER_LIMIT, STROKE_CAPS, STROKE_JOINS, type StrokeOptions } from './approximate/stroke.ts';
+export {
+  fitPoints,
+  type OffsetOptions,
+  type OffsetReport,
+  offset,
+  offsetReport,
+  simplify,
+  strokeOutline,
+} from './approximations.ts';
 export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE, MAX_COORDINATE, MAX_POINTS, MAX_SAMPLES } from './base/constants.ts';
 export {
   B_SPLINE,
@@ -165,7 +178,10 @@ export {
   LOTTIE_SPATIAL_TOLERANCE,
   type LottieDocumentInput,
   type LottieImport,
+  type LottieJSON,
   type LottieLayerInfo,
+  type LottiePathInput,
+  type LottieProperty,
   type LottieShape,
   type LottieSkipped,
   type LottieTrackInfo,

@@ -9,6 +9,7 @@ import type { Clip } from './animation/clip.ts';
 import {
   LOTTIE_SPATIAL_TOLERANCE,
   type LottieLayerInfo,
+  type LottieProperty,
   type LottieReadResult,
   type LottieTrackInfo,
   readLottie,
@@ -26,7 +27,7 @@ import { HermiteSpline } from './spline.ts';
 
 export type { LottieSkipped } from './animation/lottie-json.ts';
 export { LOTTIE_LIMITS } from './animation/lottie-json.ts';
-export type { LottieLayerInfo, LottieTrackInfo, LottieTrackReport };
+export type { LottieLayerInfo, LottieProperty, LottieTrackInfo, LottieTrackReport };
 export { LOTTIE_SPATIAL_TOLERANCE };
 
 /** One shape group of a shape layer. */
@@ -45,20 +46,27 @@ export interface LottieShape {
 
 /** What {@link fromLottie} returns. */
 export interface LottieImport {
+  /** The file's Bodymovin version (`v`), 4.x or 5.x. */
   readonly version: string;
+  /** Frames per second (`fr`). */
   readonly frameRate: number;
-  /** Seconds. */
+  /** The in point (`ip`), seconds. */
   readonly inPoint: number;
+  /** The out point (`op`), seconds. */
   readonly outPoint: number;
+  /** The composition's width (`w`), px. */
   readonly width: number;
+  /** The composition's height (`h`), px. */
   readonly height: number;
   /** Every transform property (and animated path) of every layer as a track, in Lottie's units; see `tracks`. */
   readonly clip: Clip;
   /** What each clip track means: layer, property, dimensions, unit, and whether it is exact or sampled. */
   readonly tracks: readonly LottieTrackInfo[];
+  /** Every layer of the main composition, in file order. */
   readonly layers: readonly LottieLayerInfo[];
   /** The shapes as paths (at the first key), one per shape group; `shapes` has the details. */
   readonly paths: readonly HermitePath[];
+  /** The shape groups: name, layer, path, animated-path tracks and the path at any time. */
   readonly shapes: readonly LottieShape[];
   /** Everything not read (expressions, effects, masks, text, images, precomps, …), with its JSON path. */
   readonly skipped: readonly import('./animation/lottie-json.ts').LottieSkipped[];
@@ -179,22 +187,63 @@ export function lottieLayerTransform(animation: LottieImport, layer: number, tim
 
 /** A clip and paths to write with {@link toLottie}. */
 export interface LottieDocumentInput {
+  /** Transform tracks named `'<layer>/<property>'`. */
   readonly clip?: Clip;
   /** Static shapes; each goes into the layer named `layer` (default `'path <i>'`). */
-  readonly paths?: readonly (
-    | HermitePath
-    | HermiteSpline
-    | { readonly layer: string; readonly path: HermitePath | HermiteSpline }
-  )[];
+  readonly paths?: readonly (HermitePath | HermiteSpline | LottiePathInput)[];
+  /** The composition's name (`nm`); default the clip's name. */
   readonly name?: string;
+}
+
+/** A static shape for {@link toLottie}, placed in a named layer. */
+export interface LottiePathInput {
+  /** The layer's name: the layer that the clip's `'<layer>/…'` tracks animate. */
+  readonly layer: string;
+  /** The shape (2-D). */
+  readonly path: HermitePath | HermiteSpline;
+}
+
+/** The Lottie (Bodymovin 5.7) document that {@link toLottie} writes: the fields lottie-web reads, and the report. */
+export interface LottieJSON {
+  /** The Bodymovin version written, `'5.7.0'`. */
+  readonly v: string;
+  /** Frames per second. */
+  readonly fr: number;
+  /** In point, frames (0). */
+  readonly ip: number;
+  /** Out point, frames: the clip's duration in frames, rounded up. */
+  readonly op: number;
+  /** Width, px. */
+  readonly w: number;
+  /** Height, px. */
+  readonly h: number;
+  /** The composition's name. */
+  readonly nm: string;
+  /** 0: a 2-D composition. */
+  readonly ddd: number;
+  /** Always empty: no images or precomps are written. */
+  readonly assets: readonly unknown[];
+  /** One shape layer per layer name (Bodymovin layer objects). */
+  readonly layers: readonly object[];
+  /** The generator and the per-track report. */
+  readonly meta: {
+    /** The generator, `'hermite'`. */
+    readonly g: string;
+    /** What happened to each track. */
+    readonly hermite: {
+      /** Per track: exact, split, sampled (with the worst error) or skipped (with the reason). */
+      readonly tracks: readonly LottieTrackReport[];
+    };
+  };
 }
 
 /** Options of {@link toLottie}. */
 export interface ToLottieOptions {
   /** Frames per second, > 0. */
   readonly frameRate: number;
-  /** Composition size in px, > 0. */
+  /** Composition width in px, > 0. */
   readonly width: number;
+  /** Composition height in px, > 0. */
   readonly height: number;
   /** The tolerance of sampled segments (the tracks' units). Default 1e-6. */
   readonly tolerance?: number;
@@ -215,7 +264,7 @@ export interface ToLottieOptions {
  * JSON.stringify(lottie); // play it with lottie-web's loadAnimation({ animationData: lottie })
  * ```
  */
-export function toLottie(input: Clip | LottieDocumentInput, options: ToLottieOptions) {
+export function toLottie(input: Clip | LottieDocumentInput, options: ToLottieOptions): LottieJSON {
   if (typeof options !== 'object' || options === null)
     throw new TypeError(`options must be an object, got ${describe(options)}`);
   const positive = (v: unknown, name: string) => {
@@ -232,7 +281,7 @@ export function toLottie(input: Clip | LottieDocumentInput, options: ToLottieOpt
   const isClip = 'tracks' in input && input.tracks instanceof Map;
   const doc: LottieDocumentInput = isClip ? { clip: input as Clip } : (input as LottieDocumentInput);
   const shapes: LottieShapeInput[] = (doc.paths ?? []).map((entry, i) => {
-    const named = entry instanceof HermitePath || entry instanceof HermiteSpline ? null : entry;
+    const named = entry instanceof HermitePath || entry instanceof HermiteSpline ? null : (entry as LottiePathInput);
     const path = named ? named.path : (entry as HermitePath | HermiteSpline);
     const splines = path instanceof HermitePath ? path.subpaths : path instanceof HermiteSpline ? [path] : null;
     if (!splines) throw new TypeError(`paths[${i}] must be a HermitePath or HermiteSpline, got ${describe(path)}`);

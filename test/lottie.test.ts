@@ -351,7 +351,7 @@ describe('toLottie writes what fromLottie reads back', () => {
           // Exact up to rounding: the handle conversions and the weighted time solve (2⁻⁵² in u) on values ≤ ~100.
           for (let j = 0; j < d; j++) expect(Math.abs(got[j]! - want[j]!)).toBeLessThanOrEqual(1e-9);
         }
-        const report = (lottie.meta.hermite.tracks as { written: string }[])[0]!;
+        const report = lottie.meta.hermite.tracks[0]!;
         expect(['exact', 'split']).toContain(report.written);
       }
     }));

@@ -25,7 +25,9 @@ export const LOTTIE_LIMITS = Object.freeze({
 export interface LottieSkipped {
   /** JSON path. */
   readonly path: string;
+  /** What it is (`'expression'`, `'masks'`, `'precomp layer'`, …). */
   readonly what: string;
+  /** Why it was not read, or what was read instead. */
   readonly reason: string;
 }
 

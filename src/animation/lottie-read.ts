@@ -19,7 +19,10 @@ import { sampleSpatial } from './lottie-spatial.ts';
 /** The default tolerance of sampled spatial position tracks, in pixels (the composition's units). */
 export const LOTTIE_SPATIAL_TOLERANCE = 1e-3;
 
-/** The transform properties read from a layer (`ks`), with their Lottie units. */
+/**
+ * The transform properties read from a layer (`ks`): `'anchor'` and `'position'` (px), `'scale'` (percent),
+ * `'rotation'` (degrees, clockwise on screen), `'opacity'` (0–100).
+ */
 export type LottieProperty = 'anchor' | 'position' | 'scale' | 'rotation' | 'opacity';
 
 /** What a track of the clip means. */
@@ -28,6 +31,7 @@ export interface LottieTrackInfo {
   readonly name: string;
   /** Index into `layers`. */
   readonly layer: number;
+  /** The transform property, or `'path'` for an animated shape path's vertices. */
   readonly property: LottieProperty | 'path';
   /** The value dimensions this track holds (indices into the Lottie value; x = 0, y = 1, z = 2). */
   readonly dimensions: readonly number[];
@@ -41,6 +45,7 @@ export interface LottieTrackInfo {
 
 /** A layer. Its transform is `translate(position)·rotate(rotation)·scale(scale/100)·translate(−anchor)`. */
 export interface LottieLayerInfo {
+  /** The layer's `nm` (made unique with ` #<ind>` when repeated); its tracks are named `'<name>/…'`. */
   readonly name: string;
   /** Lottie's `ind`. */
   readonly index: number;
@@ -48,8 +53,9 @@ export interface LottieLayerInfo {
   readonly parent: number | null;
   /** `'shape'`, `'null'`, `'solid'`, `'precomp'`, `'image'`, `'text'` or `'other'`. */
   readonly type: string;
-  /** In and out points, seconds. */
+  /** In point, seconds. */
   readonly inPoint: number;
+  /** Out point, seconds. */
   readonly outPoint: number;
 }
 

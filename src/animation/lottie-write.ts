@@ -20,12 +20,15 @@ import type { LottieSubpath } from './lottie-shapes.ts';
 
 /** What happened to one track. */
 export interface LottieTrackReport {
+  /** The clip track's name. */
   readonly name: string;
   /** `'exact'` (up to rounding), `'split'` (exact, with added keys), `'sampled'` or `'skipped'`. */
   readonly written: 'exact' | 'split' | 'sampled' | 'skipped';
+  /** Lottie keys written. */
   readonly keys: number;
   /** Sampled tracks: the worst difference found at the check points (the track's units). */
   readonly worstError: number;
+  /** Why a track was skipped, or what was not written (wrap modes). */
   readonly reason?: string;
 }
 
