@@ -33,7 +33,7 @@ import { fileURLToPath } from 'node:url';
 const TREES = ['src', 'editor', 'test', 'e2e', 'bench', 'scripts', 'docs'];
 const TOP_FILES = ['README.md'];
 const EXTENSIONS = /\.(ts|mts|cts|tsx|js|mjs|cjs|html|css|md|py)$/;
-const SKIP_DIRS = new Set(['node_modules', 'dist', '.git', 'fixtures']);
+const SKIP_DIRS = new Set(['node_modules', 'dist', '.git', 'fixtures', 'api']); // api: docs/api, the generated reference
 /** Trees whose bare `F<n>` tokens are formula labels (the editor and the browser tests also name keys like F2). */
 const FORMULA_LABEL_TREES = new Set(['src', 'test', 'scripts', 'docs']);
 /** This file quotes bad citations in its self-test. */
@@ -52,7 +52,7 @@ const HEADING = /^(#{1,6})\s+(.*?)\s*#*\s*$/gm;
 const MD_LINK = /!?\[[^\]\n]*\]\(([^)\s]+)(?:\s+"[^"]*")?\)/g;
 
 /** GitHub's heading anchor: lower case, punctuation and symbols dropped, spaces to hyphens. */
-const slug = (heading) =>
+export const slug = (heading) =>
   heading
     .replace(/`/g, '')
     .toLowerCase()

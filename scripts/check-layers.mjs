@@ -105,6 +105,20 @@ for (const file of files) {
   fileGraph.set(file, deps);
 }
 
+// The command-line tool (cli/) is a user of the package: it imports only 'hermite' (the public API, resolved through
+// the package's exports to dist/), Node's built-ins and its own files.
+const cliFiles = readdirSync('cli').filter((n) => /\.m?js$/.test(n));
+for (const name of cliFiles) {
+  const file = join('cli', name);
+  const text = readFileSync(file, 'utf8').replace(/\/\*[\s\S]*?\*\/|\/\/[^\n]*/g, '');
+  for (const m of text.matchAll(importRe)) {
+    const spec = m[1] ?? m[2];
+    const ok = spec === 'hermite' || spec.startsWith('node:') || (spec.startsWith('./') && !spec.includes('/', 2));
+    if (!ok)
+      problems.push(`${file}: the CLI imports '${spec}'; it may use only 'hermite', node: built-ins and ./ files`);
+  }
+}
+
 /** Reports every cycle found by a depth-first walk of `graph` (node → iterable of nodes). */
 const findCycles = (graph, label) => {
   const state = new Map();
@@ -147,4 +161,5 @@ for (const [tree, ranks] of Object.entries(RANKS)) {
     `check-layers: ${tree}/ ranks (a folder uses only its own rank or lower, with no cycle)\n${rows.join('\n')}`,
   );
 }
+console.log(`check-layers: cli/ (${cliFiles.length} files) imports only 'hermite', node: built-ins and its own files`);
 console.log(`check-layers: ${files.length} files, the ranks hold and there is no file or folder cycle`);

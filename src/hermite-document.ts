@@ -42,7 +42,7 @@ const wrap = (data: SplineData): HermiteSpline => HermiteSpline.fromData(data);
  * @example
  * ```ts
  * const s = new HermiteSpline({ points: [[0, 0], [1, 1]], tangents: [[1, 0], [0, 1]] });
- * const copy = splineFromJSON(JSON.stringify(splineToJSON(dataOf(s)))); // equal to s, bit for bit
+ * const copy = splineFromJSON(JSON.stringify(s)); // equal to s, bit for bit (JSON.stringify calls s.toJSON())
  * ```
  */
 export function splineFromJSON(json: unknown): HermiteSpline {
