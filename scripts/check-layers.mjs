@@ -22,6 +22,7 @@ const RANKS = {
     sweep: 8,
     '(facades)': 9,
     '(index)': 10,
+    entry: 10,
   },
   editor: { model: 0, view: 1, interact: 2, panels: 3, '(main)': 4 },
 };

@@ -96,6 +96,8 @@ export {
   subsegment,
 } from './core/segment.ts';
 export type { Location } from './core/spline-data.ts';
+// Free functions over any spline (a HermiteSpline or the light value of `interpolate`), for small bundles.
+export { derivative, point, sample } from './core/spline-functions.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
 export {
   createDocument,
@@ -130,6 +132,7 @@ export {
   JSON_LIMITS,
   type JSONLimits,
 } from './io/json-read.ts';
+export { toSplineJSON, toSVGPath } from './io/spline-functions.ts';
 export {
   MAX_SVG_COORDINATE,
   MAX_SVG_PATH_LENGTH,
@@ -139,6 +142,15 @@ export {
 export { formatSVGNumber, MAX_SVG_DIGITS, SVGPathBuilder, type SVGPathOptions } from './io/svg-write.ts';
 export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { NearestResult } from './measure/nearest.ts';
+export {
+  bounds,
+  curvature,
+  length,
+  nearest,
+  parameterAtLength,
+  pointAtLength,
+  sampleByLength,
+} from './measure/spline-functions.ts';
 export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
@@ -168,6 +180,7 @@ export { catmullRomTangents } from './tangents/catmull-rom.ts';
 export { finiteDifferenceTangents } from './tangents/finite-difference.ts';
 export { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
 export { alphaKnots, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
+export { interpolate } from './tangents/interpolate-spline.ts';
 export { kochanekBartelsTangents } from './tangents/kochanek-bartels.ts';
 export { monotoneTangents } from './tangents/monotone.ts';
 export { naturalTangents } from './tangents/natural.ts';
