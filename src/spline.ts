@@ -31,7 +31,8 @@ import {
   segmentCountOf,
 } from './core/spline-data.ts';
 import { extractPiece, insertKnotData, reverseData } from './core/spline-edit.ts';
-import { attachSplineData } from './core/spline-handle.ts';
+import { readSplineData } from './core/spline-functions.ts';
+import { attachSplineData, type SplineHandle } from './core/spline-handle.ts';
 import { checkFinite, type HermiteSplineOptions, splineDataFromOptions } from './core/spline-options.ts';
 import { HermiteSegment } from './hermite-segment.ts';
 import { type SplineJSON, splineOptionsFromJSON, splineToJSON } from './io/json.ts';
@@ -109,6 +110,20 @@ export class HermiteSpline {
    */
   static fromData(data: SplineData): HermiteSpline {
     return new HermiteSpline({ [DATA]: data } as unknown as HermiteSplineOptions);
+  }
+
+  /**
+   * The `HermiteSpline` of a spline value: the light value of the free function `interpolate` becomes the class on
+   * the same data (not copied, not checked again); a `HermiteSpline` is returned as it is.
+   * @throws TypeError naming `spline` when it is neither.
+   * @example
+   * ```ts
+   * const s = HermiteSpline.from(interpolate([[0, 0], [1, 2], [3, 1]]));
+   * s.toSVGPath(); // every method, as on HermiteSpline.interpolate's result
+   * ```
+   */
+  static from(spline: SplineHandle): HermiteSpline {
+    return spline instanceof HermiteSpline ? spline : HermiteSpline.fromData(readSplineData(spline));
   }
 
   static #wrap(data: SplineData): HermiteSpline {

@@ -13,6 +13,21 @@ import * as hermite from '../src/index.ts';
 
 const SRC = fileURLToPath(new URL('../src/', import.meta.url));
 const api = hermite as Record<string, unknown>;
+/** Public name → the source file (relative to src/) that index.ts exports it from; a same-named internal is not it. */
+const exportedFrom = new Map<string, string>();
+for (const m of readFileSync(join(SRC, 'index.ts'), 'utf8').matchAll(
+  /export (?:type )?\{([^}]*)\} from '\.\/([^']+)'/g,
+)) {
+  for (const item of m[1]!.split(',')) {
+    const name = item
+      .trim()
+      .replace(/^type\s+/, '')
+      .split(/\s+as\s+/)
+      .pop()!;
+    if (name) exportedFrom.set(name, m[2]!);
+  }
+}
+const isPublic = (name: string, file: string) => exportedFrom.get(name) === file.slice(SRC.length) && name in api;
 const H = hermite;
 
 /** The values that examples assume the reader already has. */
@@ -92,10 +107,10 @@ function examplesOf(file: string): Example[] {
   for (const m of text.matchAll(commented)) {
     const [, body, indent, exported, member] = m;
     let name: string | undefined;
-    if (exported !== undefined) name = exported in api ? exported : undefined;
+    if (exported !== undefined) name = isPublic(exported, file) ? exported : undefined;
     else if (indent!.length > 0 && member && !member.startsWith('#')) {
       const owner = [...text.slice(0, m.index).matchAll(/export class (\w+)/g)].pop()?.[1];
-      name = owner !== undefined && owner in api ? `${owner}.${member}` : undefined;
+      name = owner !== undefined && isPublic(owner, file) ? `${owner}.${member}` : undefined;
     }
     if (name === undefined) continue;
     for (const e of body!.matchAll(/@example\s*\n\s*\* ```ts\n([\s\S]*?)\n\s*\* ```/g)) {

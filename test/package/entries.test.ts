@@ -78,6 +78,11 @@ describe('free functions', () => {
     expect(root.sample(light, 50)).toEqual(full.sample(50));
     expect(root.toSplineJSON(light)).toEqual(full.toJSON());
     expect(root.length(light)).toBe(full.length());
+    const upgraded = root.HermiteSpline.from(light);
+    expect(upgraded.toSVGPath()).toBe(full.toSVGPath());
+    expect(upgraded.nearest([1, 1])).toEqual(full.nearest([1, 1]));
+    expect(root.HermiteSpline.from(full)).toBe(full);
+    expect(() => root.HermiteSpline.from({ dimension: 2, closed: false })).toThrow(TypeError);
     // The frames and sweeps take it too.
     const path = root.interpolate([
       [0, 0, 0],
