@@ -27,7 +27,14 @@ try {
     cwd: root,
     encoding: 'utf8',
   }).trim();
-  run(bin('attw'), [join(dir, name), '--ignore-rules', 'cjs-resolves-to-esm', '--no-emoji', '--no-color']);
+  run(bin('attw'), [
+    join(dir, name),
+    '--ignore-rules',
+    'cjs-resolves-to-esm',
+    '--no-definitely-typed',
+    '--no-emoji',
+    '--no-color',
+  ]);
   console.log('check-package: publint and attw are clean');
 } catch {
   console.error('check-package: the package has problems (see above)');
