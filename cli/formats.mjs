@@ -265,7 +265,7 @@ export function writeCurves(curves, format, values = {}) {
       }
       const { spline } = curves[0];
       const count = values.count === undefined ? 100 : countOption(values.count);
-      return pointsToCSV(samplePoints(spline, count, values.by ?? 'parameter'), spline.dimension);
+      return pointsToCSV(samplePoints(spline, count, byOption(values.by)), spline.dimension);
     }
     case 'gltf':
     case 'glb': {
@@ -283,6 +283,13 @@ export function writeCurves(curves, format, values = {}) {
     default:
       throw new UsageError(`cannot write the format '${format}'`);
   }
+}
+
+/** The --by option: 'parameter' (the default) or 'length'. */
+export function byOption(text) {
+  const by = text ?? 'parameter';
+  if (by !== 'parameter' && by !== 'length') throw new UsageError(`--by must be parameter or length, got '${by}'`);
+  return by;
 }
 
 /** A count option: an integer ≥ 2. */

@@ -6,6 +6,7 @@ import { basename, join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { HermiteSpline } from 'hermite';
 import {
+  byOption,
   countOption,
   formatOf,
   INPUT_FORMATS,
@@ -41,6 +42,21 @@ const BY = { type: 'string', help: 'space the samples evenly in parameter (defau
 const ALPHA = { type: 'string', help: 'Catmull–Rom knot exponent (0 uniform, 0.5 centripetal, 1 chordal)' };
 const INDEX = { type: 'string', help: 'use only curve i (0-based) of the input' };
 
+/** How CSV points become a curve (interpolate, and convert from CSV). */
+const INTERPOLATION = {
+  method: METHOD,
+  alpha: ALPHA,
+  tension: { type: 'string', help: 'cardinal / Kochanek–Bartels tension' },
+  closed: { type: 'boolean', help: 'a closed curve through the CSV points' },
+};
+/** How curves are written: CSV samples, SVG digits, the tube of a swept mesh. */
+const WRITING = {
+  count: COUNT,
+  by: BY,
+  radius: { type: 'string', help: 'tube radius of a swept mesh (obj, glb-mesh; default 0.05)' },
+  digits: { type: 'string', help: 'SVG output: fractional digits (default: exact)' },
+};
+
 /** The command table. `usage` and `summary` feed the help; `run(args, io)` does the work. */
 const COMMANDS = {
   convert: {
@@ -55,16 +71,10 @@ const COMMANDS = {
       from: FROM,
       to: TO,
       'out-dir': { type: 'string', help: 'directory for the outputs of several inputs' },
-      method: METHOD,
-      alpha: ALPHA,
-      tension: { type: 'string', help: 'cardinal / Kochanek–Bartels tension' },
-      closed: { type: 'boolean', help: 'interpolate CSV points as a closed curve' },
-      count: COUNT,
-      by: BY,
+      ...INTERPOLATION,
       index: INDEX,
       tolerance: { type: 'string', help: 'SVG arcs: the largest distance from the true ellipse (default 0.25)' },
-      radius: { type: 'string', help: 'tube radius of a swept mesh (default 0.05)' },
-      digits: { type: 'string', help: 'SVG output: fractional digits (default: exact)' },
+      ...WRITING,
     },
     run: convert,
   },
@@ -72,12 +82,10 @@ const COMMANDS = {
     usage: 'hermite interpolate <points.csv> [--method <rule>] [--out <curve.svg|json|…>]',
     summary: 'interpolate CSV points with a tangent rule and write the curve',
     options: {
-      method: METHOD,
-      alpha: ALPHA,
-      tension: { type: 'string', help: 'cardinal / Kochanek–Bartels tension' },
-      closed: { type: 'boolean', help: 'close the curve' },
+      ...INTERPOLATION,
       to: TO,
       out: OUT,
+      ...WRITING,
     },
     run: interpolate,
   },
@@ -263,8 +271,7 @@ async function sample({ values, positionals }, io) {
     throw new UsageError(`the input has ${curves.length} curves; pick one with --index`);
   }
   const { spline } = curves[0];
-  const by = values.by ?? 'parameter';
-  if (by !== 'parameter' && by !== 'length') throw new UsageError(`--by must be parameter or length, got '${by}'`);
+  const by = byOption(values.by);
   const count = values.count === undefined ? 100 : countOption(values.count);
   const bar = count >= 1e6 ? progressBar(io.stderr, count, 'points') : progressBar({}, 0, '');
   const points = samplePoints(spline, count, by, (done) => bar.tick(done));
