@@ -32,6 +32,7 @@ const SRC_ROOT_FILES = new Set([
   'hermite-segment.ts',
   'hermite-document.ts',
   'hermite-path.ts',
+  'approximations.ts',
   'index.ts',
 ]);
 

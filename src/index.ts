@@ -58,7 +58,20 @@ export {
   webAnimationTiming,
 } from './animation/web-animations.ts';
 export { solveWeightedTime } from './animation/weighted.ts';
+export { MAX_APPROXIMATION_SEGMENTS } from './approximate/cubic-list.ts';
+export { DEFAULT_CORNER_ANGLE, type FitPointsOptions, MAX_FIT_POINTS } from './approximate/fit-points.ts';
 export { MAX_FLATTEN_POINTS } from './approximate/flatten.ts';
+export type { OffsetCusp } from './approximate/offset.ts';
+export { DEFAULT_MITER_LIMIT, STROKE_CAPS, STROKE_JOINS, type StrokeOptions } from './approximate/stroke.ts';
+export {
+  fitPoints,
+  type OffsetOptions,
+  type OffsetReport,
+  offset,
+  offsetReport,
+  simplify,
+  strokeOutline,
+} from './approximations.ts';
 export { DEFAULT_ACCURACY, DEFAULT_TOLERANCE } from './base/constants.ts';
 export {
   B_SPLINE,
@@ -99,6 +112,7 @@ export type { Location } from './core/spline-data.ts';
 // Free functions over any spline (a HermiteSpline or the light value of `interpolate`), for small bundles.
 export { derivative, point, sample } from './core/spline-functions.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
+export { JOIN_CONNECTIONS, type JoinConnection, type JoinOptions } from './core/spline-join.ts';
 export {
   createDocument,
   documentToJSON,
@@ -108,6 +122,15 @@ export {
   parseDocument,
   splineFromJSON,
 } from './hermite-document.ts';
+export {
+  type FillRule,
+  HermitePath,
+  type HermitePathOptions,
+  type HermitePathSVGOptions,
+  type PathNearestResult,
+  parseSVG,
+  type SVGDocument,
+} from './hermite-path.ts';
 export { HermiteSegment, type HermiteSegmentInit, type SegmentNearestResult } from './hermite-segment.ts';
 export { MAX_GLB_BYTES, MAX_GLTF_BYTES } from './io/glb.ts';
 export { JSON_VERSION, SPLINE_FORMAT, type SplineJSON, type SplineJSONOptions } from './io/json.ts';
@@ -124,6 +147,7 @@ export {
   type JSONValue,
   type SplineInterpolation,
 } from './io/json-document.ts';
+export { PATH_FORMAT, type PathJSON } from './io/json-path.ts';
 export {
   type HermiteJSONError,
   HermiteJSONRangeError,
@@ -133,6 +157,12 @@ export {
   type JSONLimits,
 } from './io/json-read.ts';
 export { toSplineJSON, toSVGPath } from './io/spline-functions.ts';
+export {
+  MAX_SVG_DEPTH,
+  MAX_SVG_DOCUMENT_LENGTH,
+  MAX_SVG_ELEMENTS,
+  type SVGDocumentOptions,
+} from './io/svg-document.ts';
 export {
   MAX_SVG_COORDINATE,
   MAX_SVG_PATH_LENGTH,
@@ -151,6 +181,7 @@ export {
   pointAtLength,
   sampleByLength,
 } from './measure/spline-functions.ts';
+export { FILL_RULES } from './path/path-data.ts';
 export { fromSVGPath, HermiteSpline, type HermiteSplineOptions, type TangentSide } from './spline.ts';
 export { type ExtrudeOptions, extrude, type LatheOptions, lathe } from './sweep/extrude.ts';
 export {
