@@ -4,13 +4,14 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { parseArgs } from 'node:util';
-import { HermiteSpline } from 'hermite';
+import { fitPoints, HermiteSpline, offset, simplify } from 'hermite';
 import {
   byOption,
   countOption,
   formatOf,
   INPUT_FORMATS,
   interpolateOptions,
+  numberOption,
   OUTPUT_FORMATS,
   parseCSVPoints,
   pointsToCSV,
@@ -94,6 +95,43 @@ const COMMANDS = {
     summary: 'sample points along a curve, evenly in parameter or in arc length, as CSV',
     options: { from: FROM, count: COUNT, by: BY, index: INDEX, out: OUT },
     run: sample,
+  },
+  fit: {
+    usage: 'hermite fit <points.csv> [--tolerance <d>] [--corners] [--out <curve.svg|json|…>]',
+    summary: 'fit the fewest cubic segments within a tolerance to CSV points (a pen stroke, a scan)',
+    options: {
+      tolerance: { type: 'string', help: 'the largest distance from the points (default 0.25)' },
+      corners: { type: 'boolean', help: 'keep sharp corners as corners' },
+      to: TO,
+      out: OUT,
+      ...WRITING,
+    },
+    run: fit,
+  },
+  simplify: {
+    usage: 'hermite simplify <curve> [--tolerance <d>] [--out <curve.svg|json|…>]',
+    summary: 'the same curves with fewer knots, within a tolerance',
+    options: {
+      from: FROM,
+      tolerance: { type: 'string', help: 'the largest distance from the input curve (default 0.25)' },
+      to: TO,
+      out: OUT,
+      ...WRITING,
+    },
+    run: simplifyCommand,
+  },
+  offset: {
+    usage: 'hermite offset <curve> --distance <d> [--tolerance <d>] [--out <curve.svg|json|…>]',
+    summary: 'the offset curves at a signed distance (left of travel for d > 0, in a y-up frame)',
+    options: {
+      from: FROM,
+      distance: { type: 'string', short: 'd', help: 'the signed offset distance (required)' },
+      tolerance: { type: 'string', help: 'the largest distance from the true offset (default 0.25)' },
+      to: TO,
+      out: OUT,
+      ...WRITING,
+    },
+    run: offsetCommand,
   },
   measure: {
     usage: 'hermite measure <curve> [--json]',
@@ -323,4 +361,46 @@ async function measure({ values, positionals }, io) {
 function extremaOf(spline) {
   const { u, axis } = spline.extrema();
   return Array.from(u, (x, i) => ({ u: x, axis: axis[i], point: Array.from(spline.point(x)) }));
+}
+
+/** The `--tolerance` option as the library's options object (absent: the library's default). */
+function toleranceOf(values) {
+  return values.tolerance === undefined ? {} : { tolerance: numberOption(values.tolerance, 'tolerance') };
+}
+
+function writeResult(curves, values, io) {
+  const output = values.out ?? '-';
+  writeOutput(output, writeCurves(curves, formatOf(output, values.to, OUTPUT_FORMATS, 'json'), values), io);
+}
+
+async function fit({ values, positionals }, io) {
+  const points = parseCSVPoints((await readInput(one(positionals, 'CSV file of points'), io)).toString('utf8'));
+  const spline = fitPoints(points, { ...toleranceOf(values), corners: values.corners === true });
+  writeResult([{ name: 'curve', spline }], values, io);
+}
+
+async function simplifyCommand({ values, positionals }, io) {
+  const curves = await curvesOf(one(positionals, 'curve file'), values, io);
+  const options = toleranceOf(values);
+  writeResult(
+    curves.map(({ name, spline }) => ({ name, spline: simplify(spline, options) })),
+    values,
+    io,
+  );
+}
+
+async function offsetCommand({ values, positionals }, io) {
+  if (values.distance === undefined) throw new UsageError('offset needs --distance <d>');
+  const distance = numberOption(values.distance, 'distance');
+  const curves = await curvesOf(one(positionals, 'curve file'), values, io);
+  const options = toleranceOf(values);
+  const out = [];
+  for (const { name, spline } of curves) {
+    const path = offset(spline, distance, options);
+    const many = path.subpaths.length > 1;
+    path.subpaths.forEach((s, k) => {
+      out.push({ name: many ? `${name}-${k + 1}` : name, spline: s });
+    });
+  }
+  writeResult(out, values, io);
 }

@@ -73,8 +73,34 @@ function scope(): Record<string, unknown> {
       ]),
     ),
   );
+  const square = (x: number, y: number, w: number) =>
+    H.HermiteSpline.interpolate(
+      [
+        [x, y],
+        [x + w, y],
+        [x + w, y + w],
+        [x, y + w],
+      ],
+      { method: 'finite-difference', closed: true },
+    );
+  const wave = Array.from({ length: 60 }, (_, j) => [j / 6, Math.sin(j / 6)]);
   return {
     spline,
+    // Approximation and path examples: points on a circle, a pen stroke, a dense spline, a square with a hole.
+    points: Array.from({ length: 8 }, (_, j) => [Math.cos((j * Math.PI) / 4), Math.sin((j * Math.PI) / 4)]),
+    stroke: wave,
+    dense: H.HermiteSpline.interpolate(wave),
+    outline: square(0, 0, 10),
+    hole: square(3, 3, 4),
+    path: H.HermitePath.fromSVGPath('M0 0H10V10H0Z M3 3V7H7V3Z'),
+    a: H.HermiteSpline.interpolate([
+      [0, 0],
+      [1, 1],
+    ]),
+    b: H.HermiteSpline.interpolate([
+      [1, 1],
+      [2, 0],
+    ]),
     track: bounceTrack,
     bounceTrack,
     moveTrack,

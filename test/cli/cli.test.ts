@@ -7,7 +7,17 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { fromSVGPath, HermiteSpline, importGLTF, parseDocument, parseGLB, parseOBJ } from '../../src/index.ts';
+import {
+  fitPoints,
+  fromSVGPath,
+  HermiteSpline,
+  importGLTF,
+  offset,
+  parseDocument,
+  parseGLB,
+  parseOBJ,
+  simplify,
+} from '../../src/index.ts';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const BIN = join(ROOT, 'cli/hermite.mjs');
@@ -37,7 +47,8 @@ describe('hermite', () => {
     expect(hermite(['--version'])).toMatchObject({ code: 0, stdout: `${version}\n` });
     const help = hermite(['--help']);
     expect(help.code).toBe(0);
-    for (const c of ['convert', 'interpolate', 'sample', 'measure']) expect(help.stdout).toContain(`  ${c} `);
+    for (const c of ['convert', 'interpolate', 'sample', 'fit', 'simplify', 'offset', 'measure'])
+      expect(help.stdout).toContain(`  ${c} `);
     for (const c of ['convert', 'interpolate', 'sample', 'measure']) {
       const h = hermite([c, '--help']);
       expect(h.code).toBe(0);
@@ -50,7 +61,7 @@ describe('hermite', () => {
     const unknown = hermite(['frobnicate']);
     expect(unknown.code).toBe(2);
     expect(unknown.stderr.split('\n')[0]).toBe(
-      "hermite: unknown command 'frobnicate' (commands: convert, interpolate, sample, measure)",
+      "hermite: unknown command 'frobnicate' (commands: convert, interpolate, sample, fit, simplify, offset, measure)",
     );
     const option = hermite(['sample', 'x.json', '--colour']);
     expect(option.code).toBe(2);
@@ -162,6 +173,41 @@ describe('hermite', () => {
 
     const csv = hermite(['convert', HEART, '-', '--to', 'csv', '--count', '5']);
     expect(csv.stdout.split('\n')[1]).toBe(Array.from(heart!.point(heart!.domain[0])).join(','));
+  });
+
+  test('fit, simplify and offset give the library’s curves', () => {
+    // Points on a line: the fit is the line (one segment), exactly as fitPoints gives it.
+    const points = Array.from({ length: 21 }, (_, j) => [j / 2, j / 4]);
+    writeFileSync(join(dir, 'line.csv'), points.map((p) => p.join(',')).join('\n'));
+    const fit = hermite(['fit', 'line.csv', '--tolerance', '0.01', '--out', 'fit.json']);
+    expect(fit).toMatchObject({ code: 0, stderr: '' });
+    const fitted = parseDocument(readFileSync(join(dir, 'fit.json'), 'utf8')).splines[0]!.spline;
+    expect(fitted.toSVGPath()).toBe(fitPoints(points, { tolerance: 0.01, corners: false }).toSVGPath());
+    expect(fitted.segmentCount).toBe(1);
+
+    const [heart] = fromSVGPath(HEART_D);
+    const simple = hermite(['simplify', HEART, '--tolerance', '0.1', '--to', 'svg']);
+    expect(simple.code).toBe(0);
+    expect(simple.stdout).toContain(`d="${simplify(heart!, { tolerance: 0.1 }).toSVGPath()}"`);
+
+    // A straight segment from (0, 0) to (10, 0), offset by 1: left of travel in a y-up frame is +y.
+    const line = new HermiteSpline({
+      points: [
+        [0, 0],
+        [10, 0],
+      ],
+      tangents: [
+        [10, 0],
+        [10, 0],
+      ],
+    });
+    writeFileSync(join(dir, 'segment.json'), JSON.stringify(line));
+    const off = hermite(['offset', 'segment.json', '--distance', '1', '--tolerance', '1e-6', '--to', 'json']);
+    expect(off.code).toBe(0);
+    const moved = parseDocument(off.stdout).splines[0]!.spline;
+    expect(moved.toSVGPath()).toBe(offset(line, 1, { tolerance: 1e-6 }).subpaths[0]!.toSVGPath());
+    expect(Array.from(moved.point(moved.domain[0]))).toEqual([0, 1]);
+    expect(hermite(['offset', 'segment.json']).code).toBe(2); // --distance is required
   });
 
   test('stdin and stdout with -, and several files with --out-dir', () => {
