@@ -110,6 +110,8 @@ export {
   subsegment,
 } from './core/segment.ts';
 export type { Location } from './core/spline-data.ts';
+// Free functions over any spline (a HermiteSpline or the light value of `interpolate`), for small bundles.
+export { derivative, point, sample } from './core/spline-functions.ts';
 export type { SplineHandle } from './core/spline-handle.ts';
 export { JOIN_CONNECTIONS, type JoinConnection, type JoinOptions } from './core/spline-join.ts';
 export {
@@ -159,6 +161,7 @@ export {
   JSON_LIMITS,
   type JSONLimits,
 } from './io/json-read.ts';
+export { toSplineJSON, toSVGPath } from './io/spline-functions.ts';
 export {
   MAX_SVG_DEPTH,
   MAX_SVG_DOCUMENT_LENGTH,
@@ -194,6 +197,15 @@ export type { Bounds, Extrema } from './measure/bounds.ts';
 export type { Intersection, IntersectionKind } from './measure/intersect-results.ts';
 export type { SplitPieces } from './measure/intersect-split.ts';
 export type { NearestResult } from './measure/nearest.ts';
+export {
+  bounds,
+  curvature,
+  length,
+  nearest,
+  parameterAtLength,
+  pointAtLength,
+  sampleByLength,
+} from './measure/spline-functions.ts';
 export { DEFAULT_INTERSECTION_ACCURACY, type IntersectionOptions } from './measure/spline-intersections.ts';
 export { FILL_RULES } from './path/path-data.ts';
 export type { PathHandle } from './path/path-handle.ts';
@@ -232,6 +244,7 @@ export { catmullRomTangents } from './tangents/catmull-rom.ts';
 export { finiteDifferenceTangents } from './tangents/finite-difference.ts';
 export { TANGENT_METHODS, TANGENT_RULES, type TangentMethod } from './tangents/index.ts';
 export { alphaKnots, type EndSpec, type Ends, type InterpolateOptions } from './tangents/interpolate.ts';
+export { interpolate } from './tangents/interpolate-spline.ts';
 export { kochanekBartelsTangents } from './tangents/kochanek-bartels.ts';
 export { monotoneTangents } from './tangents/monotone.ts';
 export { naturalTangents } from './tangents/natural.ts';

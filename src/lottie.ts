@@ -124,8 +124,11 @@ function shapeOf(result: LottieReadResult, data: LottieShapeData): LottieShape {
  *   another major version, a missing frame rate, bad keys, sizes over `LOTTIE_LIMITS`.
  * @example
  * ```ts
+ * const text = JSON.stringify({ v: '5.7.0', fr: 30, ip: 0, op: 30, w: 100, h: 100, layers: [{ ty: 4, nm: 'ball',
+ *   ks: { p: { a: 1, k: [{ t: 0, s: [0, 0, 0], o: { x: [0.3], y: [0] }, i: { x: [0.7], y: [1] } }, { t: 30, s: [100, 0, 0] }] } },
+ *   shapes: [] }] });
  * const { clip, layers, paths } = fromLottie(text);
- * clip.evaluate(0.5).get('ball/position'); // Float64Array [x, y, z] at 0.5 s
+ * clip.evaluate(0.5).get('ball/position'); // Float64Array [50, 0, 0] at 0.5 s (an ease-in-out, symmetric)
  * ```
  */
 export function fromLottie(json: unknown, options: { readonly tolerance?: number } = {}): LottieImport {
@@ -144,7 +147,9 @@ export function fromLottie(json: unknown, options: { readonly tolerance?: number
  * it: the layer's translate(position)·rotate(rotation)·scale(scale/100)·translate(−anchor), then its parents'.
  * @example
  * ```ts
- * lottieLayerTransform(fromLottie(text), 0, 0.5); // [a, b, c, d, e, f]
+ * const ball = { v: '5.7.0', fr: 30, ip: 0, op: 30, w: 100, h: 100,
+ *   layers: [{ ty: 4, nm: 'ball', ks: { p: { a: 0, k: [40, 20, 0] }, r: { a: 0, k: 90 } }, shapes: [] }] };
+ * lottieLayerTransform(fromLottie(ball), 0, 0.5); // ≈ [0, 1, -1, 0, 40, 20]: rotated 90°, moved to (40, 20)
  * ```
  */
 export function lottieLayerTransform(animation: LottieImport, layer: number, time: number): number[] {
