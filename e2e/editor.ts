@@ -91,6 +91,10 @@ export interface EditorPage {
 export async function openEditor(h: Harness, options?: BrowserContextOptions): Promise<EditorPage> {
   const own = options ? await h.browser.newContext({ ...CONTEXT, ...options }) : null;
   const context = own ?? h.shared;
+  // A test that failed before its close() leaves its page open, holding the editor's IndexedDB: the storage reset
+  // below would then be blocked and the next editor would wait for the database forever. Close such leftovers, so
+  // that one failure never cascades into the tests after it.
+  if (!own) for (const leftover of context.pages()) await leftover.close();
   const page = await context.newPage();
   if (!own) {
     await page.goto(`${h.app.url}__reset`);
