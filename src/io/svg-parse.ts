@@ -75,84 +75,116 @@ function syntax(s: string, i: number, expected: string): SyntaxError {
   return new SyntaxError(`fromSVGPath: expected ${expected} at offset ${i}, found ${found(s, i)}`);
 }
 
-/** One subpath under construction: points with their in/out tangents (knots 0, 1, 2, …). */
+/** The first capacity of a {@link Subpath}, in points. */
+const FIRST_CAPACITY = 16;
+
+/**
+ * One subpath under construction: points with their in/out tangents (knots 0, 1, 2, …), written into growable
+ * Float64Arrays (capacity doubled when full, so appending is amortized O(1) with no per-number boxing): 48 bytes per
+ * point, at most twice that while a buffer is not yet full, then one exact-size copy per array in {@link build}.
+ */
 class Subpath {
-  readonly xy: number[] = [];
-  readonly tin: number[] = [];
-  readonly tout: number[] = [];
+  xy = new Float64Array(2 * FIRST_CAPACITY);
+  tin = new Float64Array(2 * FIRST_CAPACITY);
+  tout = new Float64Array(2 * FIRST_CAPACITY);
+  /** Points written so far. */
+  count = 0;
 
   get segments(): number {
-    return this.xy.length / 2 - 1;
+    return this.count - 1;
   }
 
   /** The largest |coordinate| of the points so far. */
   scale(): number {
+    const { xy } = this;
     let m = 0;
-    for (const v of this.xy) m = Math.max(m, Math.abs(v));
+    for (let j = 0; j < 2 * this.count; j++) m = Math.max(m, Math.abs(xy[j]!));
     return m;
   }
 
   /** Moves the last point exactly onto the first (their difference is rounding only). */
   snapEnd(): void {
-    const j = this.xy.length - 2;
+    const j = 2 * this.count - 2;
     this.xy[j] = this.xy[0]!;
     this.xy[j + 1] = this.xy[1]!;
   }
 
+  /** Appends a point with its in and out tangents, growing the buffers when full. */
+  #push(x: number, y: number, inx: number, iny: number, outx: number, outy: number): void {
+    const j = 2 * this.count;
+    if (j === this.xy.length) {
+      const grow = (a: Float64Array<ArrayBuffer>): Float64Array<ArrayBuffer> => {
+        const b = new Float64Array(2 * a.length);
+        b.set(a);
+        return b;
+      };
+      this.xy = grow(this.xy);
+      this.tin = grow(this.tin);
+      this.tout = grow(this.tout);
+    }
+    this.xy[j] = x;
+    this.xy[j + 1] = y;
+    this.tin[j] = inx;
+    this.tin[j + 1] = iny;
+    this.tout[j] = outx;
+    this.tout[j + 1] = outy;
+    this.count++;
+  }
+
   /** Adds the segment from the current end (or from (x0, y0) when empty) with tangents R0, R1 to (x, y). */
   add(x0: number, y0: number, r0x: number, r0y: number, r1x: number, r1y: number, x: number, y: number): void {
-    if (this.xy.length === 0) {
-      this.xy.push(x0, y0);
-      this.tin.push(r0x, r0y); // unused for an open spline (a closed one replaces it); set equal to the out tangent
-      this.tout.push(r0x, r0y);
+    if (this.count === 0) {
+      // The first in tangent is unused for an open spline (a closed one replaces it); set equal to the out tangent.
+      this.#push(x0, y0, r0x, r0y, r0x, r0y);
     } else {
-      const j = this.tout.length - 2;
+      const j = 2 * this.count - 2;
       this.tout[j] = r0x;
       this.tout[j + 1] = r0y;
     }
-    this.xy.push(x, y);
-    this.tin.push(r1x, r1y);
-    this.tout.push(r1x, r1y); // replaced by the next segment; unused at the end of an open spline
+    this.#push(x, y, r1x, r1y, r1x, r1y); // the out tangent is replaced by the next segment; unused at an open end
   }
 
   /** The finished spline (open), or a closed one whose last point is dropped because it equals the first. */
   build(closed: boolean): SplineData {
-    let { xy, tin, tout } = this;
-    if (closed) {
-      const n = xy.length - 2;
-      if (n === 2) {
-        // One segment that returns to its start: a closed spline needs two points, so the segment is split at its
-        // middle, exactly (the Hermite form at t = ½: P(½) = (P0 + P1)/2 + (R0 − R1)/8, P′(½) = 3(P1 − P0)/2 −
-        // (R0 + R1)/4), into two segments of unit knot spacing (tangents dP/du = half the dP/dt of the whole).
-        const [x0, y0, x1, y1] = xy as [number, number, number, number];
-        const [r0x, r0y] = tout as [number, number];
-        const [, , r1x, r1y] = tin as [number, number, number, number];
-        const mx = (x0 + x1) / 2 + (r0x - r1x) / 8;
-        const my = (y0 + y1) / 2 + (r0y - r1y) / 8;
-        const vx = (3 * (x1 - x0)) / 4 - (r0x + r1x) / 8;
-        const vy = (3 * (y1 - y0)) / 4 - (r0y + r1y) / 8;
-        xy = [x0, y0, mx, my];
-        tin = [r1x / 2, r1y / 2, vx, vy];
-        tout = [r0x / 2, r0y / 2, vx, vy];
-      } else {
-        tin = [...tin.slice(n, n + 2), ...tin.slice(2, n)];
-        tout = tout.slice(0, n);
-        xy = xy.slice(0, n);
+    const { xy, tin, tout } = this;
+    let n = 2 * this.count;
+    let points: Float64Array;
+    let ins: Float64Array;
+    let outs: Float64Array;
+    if (closed && n === 4) {
+      // One segment that returns to its start: a closed spline needs two points, so the segment is split at its
+      // middle, exactly (the Hermite form at t = ½: P(½) = (P0 + P1)/2 + (R0 − R1)/8, P′(½) = 3(P1 − P0)/2 −
+      // (R0 + R1)/4), into two segments of unit knot spacing (tangents dP/du = half the dP/dt of the whole).
+      const x0 = xy[0]!;
+      const y0 = xy[1]!;
+      const x1 = xy[2]!;
+      const y1 = xy[3]!;
+      const r0x = tout[0]!;
+      const r0y = tout[1]!;
+      const r1x = tin[2]!;
+      const r1y = tin[3]!;
+      const mx = (x0 + x1) / 2 + (r0x - r1x) / 8;
+      const my = (y0 + y1) / 2 + (r0y - r1y) / 8;
+      const vx = (3 * (x1 - x0)) / 4 - (r0x + r1x) / 8;
+      const vy = (3 * (y1 - y0)) / 4 - (r0y + r1y) / 8;
+      points = Float64Array.of(x0, y0, mx, my);
+      ins = Float64Array.of(r1x / 2, r1y / 2, vx, vy);
+      outs = Float64Array.of(r0x / 2, r0y / 2, vx, vy);
+    } else {
+      if (closed) n -= 2; // the last point equals the first: dropped, its in tangent becomes the first's
+      points = xy.slice(0, n);
+      outs = tout.slice(0, n);
+      ins = tin.slice(0, n);
+      if (closed) {
+        ins[0] = tin[n]!;
+        ins[1] = tin[n + 1]!;
       }
     }
-    const count = xy.length / 2;
+    const count = points.length / 2;
     // A plain loop: Float64Array.from({ length }, fn) costs a callback per knot (≈ 0.4 µs each, a third of build).
     const knots = new Float64Array(closed ? count + 1 : count);
     for (let i = 1; i < knots.length; i++) knots[i] = i;
-    const data = createSplineData(
-      2,
-      closed,
-      knots,
-      Float64Array.from(xy),
-      Float64Array.from(tin),
-      Float64Array.from(tout),
-    );
-    return checkFinite(data);
+    return checkFinite(createSplineData(2, closed, knots, points, ins, outs));
   }
 }
 
