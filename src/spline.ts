@@ -551,7 +551,8 @@ export class HermiteSpline {
 
   /**
    * Exact SVG path data `M x y C … [Z]` for a 2D spline, one cubic per segment. `digits` limits the fractional
-   * digits (default: the shortest decimal that reads back to the same double).
+   * digits (default: the shortest decimal that reads back to the same double). `fromSVGPath` of it gives the points
+   * exactly and the controls within a few ulps, not bit for bit (docs/formulas.md F23).
    */
   toSVGPath(options?: SVGPathOptions): string {
     return toSVGPath(this.#data, options);
@@ -635,8 +636,10 @@ function readSpline(value: unknown, name: string): SplineData {
  * Degenerate input: empty or all-whitespace `d` gives `[]`; a subpath that draws nothing (only a moveto, or `M x y Z`)
  * gives no spline; zero-length drawn commands (`L` to the current point) stay, as zero-length segments.
  *
- * Accuracy: every command but A is exact up to one rounding per tangent coordinate; arcs are within `tolerance`
- * (plus rounding) of the true ellipse. Cost O(d.length + segments).
+ * Accuracy: every command but A is exact up to the rounding of R = 3(B1 − B0) (two roundings per tangent
+ * coordinate); arcs are within `tolerance` (plus rounding) of the true ellipse. Through `toSVGPath` and back, points
+ * are exact and each Bézier control within 2⁻⁵³·(|B1| + 3.000001·|B1 − B0|) of the original, under about 7 ulps
+ * of max(|B0|, |B1|) and usually 0 or 1 (docs/formulas.md F23): not bit for bit. Cost O(d.length + segments).
  * @throws SyntaxError for malformed path data, with the character offset (0-based, UTF-16) and what was expected:
  *   `fromSVGPath: expected a number at offset 12, found "x"`.
  * @throws RangeError when `d` is longer than {@link MAX_SVG_PATH_LENGTH}, more than {@link MAX_SVG_SEGMENTS} segments

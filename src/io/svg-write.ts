@@ -1,6 +1,7 @@
 /**
  * SVG path data output: exact `M x y C x1 y1 x2 y2 x y … Z` for planar splines, and the number formatting it uses.
- * Every segment is written as its exact cubic Bézier (docs/formulas.md F2), so the only loss is decimal rounding.
+ * Every segment is written as its exact cubic Bézier (docs/formulas.md F2), so the only loss is decimal rounding; read
+ * back, the Hermite form R0 = 3(B1 − B0) moves each control by a few ulps at most (docs/formulas.md F23).
  * @module
  */
 
@@ -16,7 +17,7 @@ export interface SVGPathOptions {
   /**
    * Fractional digits per number, an integer in [0, {@link MAX_SVG_DIGITS}]: each number is rounded to it
    * (error ≤ ½·10^−digits) and trailing zeros are dropped. Default: the shortest decimal that reads back as the
-   * same double (exact round trip).
+   * same double (each number reads back exactly).
    */
   readonly digits?: number;
 }
@@ -99,7 +100,7 @@ export class SVGPathBuilder implements PathSink {
   readonly #digits: number | undefined;
   #d = '';
 
-  /** @param options `digits`: fractional digits per number (default: shortest exact round trip). */
+  /** @param options `digits`: fractional digits per number (default: the shortest decimal that reads back exactly). */
   constructor(options?: SVGPathOptions) {
     this.#digits = readDigits(options);
   }

@@ -284,3 +284,54 @@ describe('SVGPathBuilder fast number path', () => {
     });
   });
 });
+
+describe('round trip bound (issue 15 item 11b)', () => {
+  /** The proven bound of the default round trip per control coordinate (README, `fromSVGPath`): u(|B| + 3.000001·|B − P|). */
+  const bound = (b: number, p: number) => 2 ** -53 * (Math.abs(b) + 3.000001 * Math.abs(b - p));
+
+  test('points come back exactly and each control within 2⁻⁵³(|B| + 3.000001|B − P|), cancellation included', () => {
+    withSeed(SEED, () => {
+      const r = rng(SEED + 11);
+      let inexact = 0;
+      for (let trial = 0; trial < 400; trial++) {
+        const n = r.int(2, 5);
+        // Mixed scales: control points far from their end point (|B − P| ≫ |B|) stress the subtraction.
+        const scale = 10 ** r.uniform(-6, 8);
+        const spread = 10 ** r.uniform(0, 6);
+        const knots = [0];
+        for (let i = 0; i < n - 1; i++) knots.push(knots[i]! + r.uniform(0.1, 4));
+        const s = new HermiteSpline({
+          points: r.points(n, 2, -scale, scale),
+          inTangents: r.points(n, 2, -scale * spread, scale * spread),
+          outTangents: r.points(n, 2, -scale * spread, scale * spread),
+          knots,
+        });
+        const p = fromSVGPath(toSVGPath(dataOf(s)))[0]!;
+        for (let i = 0; i < n - 1; i++) {
+          const a = s.segmentBezier(i);
+          const b = p.segmentBezier(i);
+          for (const k of [0, 1, 6, 7]) expect(b[k], `segment ${i} end ${k}`).toBe(a[k]); // B0, B3: read exactly
+          for (const k of [2, 3, 4, 5]) {
+            const end = k < 4 ? a[k - 2]! : a[k + 2]!; // B1 belongs to B0, B2 to B3
+            const error = Math.abs(a[k]! - b[k]!);
+            if (error > 0) inexact++;
+            expect(error, `segment ${i} control ${k}: ${a[k]} → ${b[k]}`).toBeLessThanOrEqual(bound(a[k]!, end));
+          }
+        }
+      }
+      // The bound is not vacuous: without exactness some controls do move (if none did, "exact" would be true).
+      expect(inexact).toBeGreaterThan(0);
+    });
+  });
+
+  test('known cases: M0 0 C.1 … gives B1 = 0.10000000000000002 (1 ulp), M3 0 C.2 … moves B1 by 6.1e-16 (22 ulps of 0.2, 1.4 of 3)', () => {
+    // 0.1 → 3·0.1 = 0.30000000000000004 → /3 = 0.10000000000000002: the product rounds up, the quotient keeps it.
+    const one = fromSVGPath('M0 0C.1 0 1 0 1 0')[0]!.segmentBezier(0)[2]!;
+    expect(one).toBe(0.10000000000000002);
+    expect(Math.abs(one - 0.1)).toBeLessThanOrEqual(bound(0.1, 0));
+    // |B1 − P0| = 2.8 ≫ |B1| = 0.2: the bound is ≈ 3·2⁻⁵³·2.8, many ulps of B1 itself (hence "of max(|P|, |B|)").
+    const far = fromSVGPath('M3 0C.2 0 1 0 1 0')[0]!.segmentBezier(0)[2]!;
+    expect(far).toBe(0.20000000000000062);
+    expect(Math.abs(far - 0.2)).toBeLessThanOrEqual(bound(0.2, 3));
+  });
+});
