@@ -23,6 +23,13 @@ export const PARTIAL_SHARE = 0.25;
 export const SOLVE_SHARE = 0.25;
 
 /**
+ * The finest quantum of the inverse relative to the length L: 2⁻⁴⁸ ≈ 3.6·10⁻¹⁵, a quarter of the quadrature's
+ * rounding floor (so it costs nothing there). The monotonicity argument of {@link LengthWalk.seek} needs the solve
+ * to reach its residual g/8, which holds for accuracy ≥ about 2⁻³⁷·L ≈ 7·10⁻¹²·L (8·8·the floor).
+ */
+const MIN_QUANTUM = 2 ** -48;
+
+/**
  * A walk over one spline's memoized arc-length table (`cumulative`, within TABLE_SHARE·a of s(u_i)) with one
  * {@link Cursor} inside the current segment. For non-decreasing targets each seek warm-starts Newton from the previous
  * target's t in the same segment (the increments integrated from there), and the segment search steps forward, so a
@@ -42,7 +49,11 @@ export class LengthWalk {
   tolerance = 0;
   /** The bound on one partial-segment integral of {@link lengthTo}, PARTIAL_SHARE·accuracy (length units). */
   partialShare = 0;
+  /** The grid of targets in arc length within a segment, g (length units); see {@link seek}. */
+  quantum = 0;
   readonly #cursor = new Cursor();
+  /** The quantized target of the last seek in {@link segment} (NaN: none), so a repeat gives the same t. */
+  #last = Number.NaN;
 
   /**
    * Binds the walk to a spline, its table for TABLE_SHARE·accuracy and `accuracy` (absolute, length units, > 0),
@@ -51,11 +62,16 @@ export class LengthWalk {
   begin(data: SplineData, cumulative: Float64Array, accuracy: number): this {
     this.data = data;
     this.cumulative = cumulative;
-    this.tolerance = SOLVE_SHARE * accuracy;
     this.partialShare = PARTIAL_SHARE * accuracy;
-    this.#cursor.bind(data, 0.5 * PARTIAL_SHARE * accuracy).reset(0);
+    // Monotone by construction (see seek): quantum g = SOLVE_SHARE·a/2 (at least MIN_QUANTUM·L), residual ≤ g/8 and
+    // cursor error ≤ 2·density = g/16, so 2·(g/8 + g/16) < g; in all g + g/8 + g/16 < SOLVE_SHARE·a.
+    const g = Math.max(0.5 * SOLVE_SHARE * accuracy, MIN_QUANTUM * cumulative[cumulative.length - 1]!);
+    this.quantum = g;
+    this.tolerance = g / 8;
+    this.#cursor.bind(data, g / 32).reset(0);
     this.segment = 0;
     this.t = 0;
+    this.#last = Number.NaN;
     return this;
   }
 
@@ -73,7 +89,13 @@ export class LengthWalk {
 
   /**
    * Moves to arc length s from u_0 (clamped to [0, L]): sets {@link segment} and {@link t} by the knot convention
-   * above, with |s(segment, t) − s| ≤ {@link tolerance} from safeguarded Newton (`solveLength`).
+   * above. Inside the segment the target x = s − c[segment] is first rounded down to the grid of {@link quantum} g,
+   * x_q = ⌊x/g⌋·g (each step monotone in s), then safeguarded Newton (`solveLength`) finds t with
+   * |F(t) − x_q| ≤ g/8, where the cursor's F is within g/16 of the true length S. So two targets on different grid
+   * points (x_q′ ≥ x_q + g) give S(t) ≤ x_q + 3g/16 < x_q′ − 3g/16 ≤ S(t′), hence t < t′, and targets on the same
+   * grid point give the same t (remembered, or the same cold start). The result is therefore non-decreasing in s by
+   * construction, within a segment and (t ∈ [0, 1]) across segments, while the solve converges, that is for accuracy
+   * above about 7·10⁻¹²·L (below it, non-decreasing up to the rounding floor). Error in s: the table's, plus < g + 3g/16 ≤ SOLVE_SHARE·accuracy.
    */
   seek(s: number): this {
     const c = this.cumulative;
@@ -81,6 +103,7 @@ export class LengthWalk {
     if (!(s > 0)) {
       this.segment = 0;
       this.t = 0;
+      this.#last = Number.NaN;
       return this;
     }
     if (s >= c[segments]!) return this.seekEnd();
@@ -88,9 +111,15 @@ export class LengthWalk {
     // found from the current segment forward when s lies at or after its start.
     const cursor = this.#cursor;
     const lo = locateInterval(c, s, cursor.segment);
-    if (lo !== cursor.segment) cursor.reset(lo);
+    const g = this.quantum;
+    const target = Math.floor((s - c[lo]!) / g) * g;
+    if (lo !== cursor.segment) {
+      cursor.reset(lo);
+      this.#last = Number.NaN;
+    } else if (lo === this.segment && target === this.#last) return this;
     this.segment = lo;
-    this.t = solveLength(cursor, s - c[lo]!, this.tolerance);
+    this.#last = target;
+    this.t = solveLength(cursor, target, this.tolerance);
     return this;
   }
 
@@ -98,6 +127,7 @@ export class LengthWalk {
   seekEnd(): this {
     this.segment = this.cumulative.length - 2;
     this.t = 1;
+    this.#last = Number.NaN;
     return this;
   }
 
@@ -108,7 +138,8 @@ export class LengthWalk {
     const t = this.t;
     if (t >= 1) return knots[i + 1]!;
     if (t <= 0) return knots[i]!;
-    return knots[i]! + t * (knots[i + 1]! - knots[i]!);
+    // Never past u_{i+1} (when h = u_{i+1} − u_i rounds up), so u stays monotone across the knot.
+    return Math.min(knots[i]! + t * (knots[i + 1]! - knots[i]!), knots[i + 1]!);
   }
 
   /**

@@ -29,7 +29,7 @@ import {
   splineOf,
 } from '../support/oracles.ts';
 import { refCumulative, refSegment } from '../support/reference-length.ts';
-import { fcParams, type Rng, rng, withSeed } from '../support/rng.ts';
+import { fcParams, type Rng, rng, SEED, withSeed } from '../support/rng.ts';
 
 type Vec = readonly number[];
 
@@ -763,5 +763,46 @@ describe('memo and validation', () => {
     expect(() => segmentLength(PARABOLA_DATA, 1, 0, 1)).toThrow(/segment must be an integer in \[0, 0\], got 1/);
     expect(() => segmentLength(PARABOLA_DATA, 0, -0.1, 1)).toThrow(/t0 must be in \[0, 1\], got -0.1/);
     expect(() => segmentLength(PARABOLA_DATA, 0, 0, 1.5)).toThrow(/t1 must be in \[0, 1\], got 1.5/);
+  });
+});
+
+describe('parameterAtLength is non-decreasing in s by construction (issue 15 item 11a)', () => {
+  it('seeded splines with large end tangents, dense s grids near the end and around every knot', () => {
+    withSeed(SEED, () => {
+      const r = rng(SEED + 1511);
+      for (let trial = 0; trial < 24; trial++) {
+        const n = r.int(2, 5);
+        const points = r.points(n, 2, -1, 1);
+        const tangents = r.points(n, 2, -1, 1);
+        const big = 10 ** r.uniform(1, 4); // end tangent 10 … 10⁴ times the points: t moves slowly in s at the end
+        tangents[n - 1] = tangents[n - 1]!.map((x) => x * big);
+        const data = dataOf(new HermiteSpline({ points, tangents }));
+        const L = splineLength(data);
+        // Relative accuracies above the documented limit of the construction (≈ 7·10⁻¹²·L).
+        const accuracy = L * [1e-4, 1e-7, 1e-10][trial % 3]!;
+        const { cumulative } = arcLengthTable(data, 0.5 * accuracy);
+        const centres = [L, ...Array.from(cumulative.subarray(1, -1))];
+        for (const centre of centres) {
+          // 1500 targets across ±300 ulps of L and ±30 accuracies around the centre, in increasing order.
+          const grid: number[] = [];
+          for (let k = -750; k < 750; k++) grid.push(centre + k * 0.4 * L * Number.EPSILON);
+          for (let k = -750; k < 750; k++) grid.push(centre + (k / 25) * accuracy);
+          grid.sort((a, b) => a - b);
+          let previous = Number.NEGATIVE_INFINITY;
+          for (const s of grid) {
+            const u = parameterAtLength(data, s, accuracy);
+            if (u < previous) {
+              throw new Error(
+                `trial ${trial}, accuracy ${accuracy}: u(${s}) = ${u} < ${previous}, the u of a smaller s`,
+              );
+            }
+            previous = u;
+          }
+          // The batch form on the same sorted grid is monotone too.
+          const batch = parametersAtLengths(data, grid, undefined, accuracy);
+          for (let j = 1; j < batch.length; j++) expect(batch[j]!, `batch ${j}`).toBeGreaterThanOrEqual(batch[j - 1]!);
+        }
+      }
+    });
   });
 });
