@@ -27,7 +27,8 @@ import { beginLengthWalk, checkAccuracy } from './arc-length.ts';
  *   the rounding floor ≈ 10⁻¹⁴·L. In u the error is about accuracy/|dP/du|. Results agree with
  *   `parameterAtLength(s_j, accuracy)` to within that bound in arc length (not bit for bit: the warm start takes
  *   different Newton steps).
- * @returns `out`, each u_j in [u_0, u_N], non-decreasing up to the accuracy; on a zero-length stretch some u in it;
+ * @returns `out`, each u_j in [u_0, u_N], non-decreasing (by construction, as `parameterAtLength`, for accuracy ≥
+ *   about 7·10⁻¹²·L); on a zero-length stretch some u in it;
  *   never NaN. An empty list gives an empty (or untouched) `out`.
  * @throws TypeError naming `lengths` (not an array) or `out` (not a Float64Array long enough); TypeError /
  *   RangeError naming `lengths[i]` and its value if it is not a finite number or is less than `lengths[i − 1]`;

@@ -226,7 +226,7 @@ export function beginLengthWalk(data: SplineData, accuracy: number): LengthWalk 
  * @param accuracy absolute bound in arc length: |s(result) − s| ≤ accuracy (for clamped s), down to the rounding
  *   floor ≈ 10⁻¹⁴·L. In u the error is about accuracy/|dP/du|.
  * @returns u in [u_0, u_N]; on a zero-length stretch, some u in it. Never NaN. Non-decreasing in s by construction
- *   (the target is rounded down to a grid of accuracy/32 in its segment and solved to a residual an eighth of that,
+ *   (the target is rounded down to a grid of accuracy/8 in its segment and solved to a residual an eighth of that,
  *   `LengthWalk.seek` in arc-length-walk.ts) for accuracy ≥ about 7·10⁻¹²·L; below that, up to the rounding floor.
  * @throws TypeError / RangeError naming `s` or `accuracy`.
  * @example
