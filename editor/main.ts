@@ -20,6 +20,7 @@ import { SweepDock } from './panels/dock3d.ts';
 import { $, setText } from './panels/dom.ts';
 import { EditMenu } from './panels/edit-menu.ts';
 import { GraphView } from './panels/graph.ts';
+import { mirrorIntersections } from './panels/intersections-legend.ts';
 import { ImportExport } from './panels/io.ts';
 import { mirrorPaths, PathsPanel, pathsOf } from './panels/paths-panel.ts';
 import { SegmentPanel } from './panels/segment-panel.ts';
@@ -153,6 +154,7 @@ async function start(): Promise<void> {
     // A mode without a stored view gets the fitted one, so every saved document carries its view.
     if (!store.view && renderer.top.width > 0) autosave.quietly(() => store.setView(renderer.view));
     update('frame');
+    mirrorIntersections(root, store, renderer);
   };
 
   installKeyboard(ctx, actions, {

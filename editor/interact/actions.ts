@@ -18,6 +18,7 @@ import {
 } from '../model/commands.ts';
 import { modelFromSpline } from '../model/document.ts';
 import { tangentOfArrowMoved, tangentOfHandle } from '../model/handle-tips.ts';
+import { splitAtDocIntersections } from '../model/intersections.ts';
 import { subpathData } from '../model/io.ts';
 import {
   addPath,
@@ -35,6 +36,7 @@ import {
 import { allRefs, selectedRefs } from '../model/paths.ts';
 import type { Content, KnotMode, Mode, Selection, SplineModel } from '../model/types.ts';
 import { handleTip } from '../view/handles.ts';
+import { intersectionAccuracy } from '../view/intersections-overlay.ts';
 import { segmentControls } from '../view/scene-segment.ts';
 import { screenPoint, zoomAbout } from '../view/viewport.ts';
 import { copiedModels, readClipboard, writeClipboard } from './clipboard.ts';
@@ -236,6 +238,15 @@ export class Actions {
     this.#pathEdit(
       splitAt(this.#ctx.store.content),
       'Select one inner knot (or any knot of a closed subpath) to split',
+    );
+  }
+
+  /** Splits the selected paths (or the active one) at their intersections, found as the overlay finds them. */
+  splitAtIntersections(): void {
+    const accuracy = intersectionAccuracy(this.#ctx.renderer.viewport);
+    this.#pathEdit(
+      splitAtDocIntersections(this.#ctx.store.content, accuracy),
+      'No intersections on the selected paths to split at',
     );
   }
 

@@ -40,6 +40,7 @@ export const SHORTCUTS: readonly (readonly [string, string])[] = [
   ],
   ['Ctrl + C / X / V / D', 'Copy, cut, paste, duplicate knots and paths (SVG path data)'],
   ['J / K', 'Join two selected end knots / split at the selected knot'],
+  ['X', 'Split the selected paths (or the active one) at their intersections'],
   ['R / L', 'Reverse the selected subpaths / make the selected segment straight'],
   ['Shift + click (pen)', 'Start a new subpath in the same path; a selected first knot continues from there'],
   ['Ctrl + O', 'Open a JSON or SVG file'],
@@ -168,6 +169,9 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
         break;
       case 'k':
         if (spline) actions.split();
+        break;
+      case 'x':
+        if (spline) actions.splitAtIntersections();
         break;
       case 'r':
         if (spline) actions.reverse();

@@ -208,9 +208,19 @@ export interface Overlays {
   readonly dots: boolean;
   readonly continuity: boolean;
   readonly grid: boolean;
+  /** A mark at every intersection and self-intersection of the visible paths, by kind (`intersections.ts`). */
+  readonly intersections: boolean;
 }
 
-export const OVERLAY_KEYS: readonly (keyof Overlays)[] = ['polygon', 'comb', 'ticks', 'dots', 'continuity', 'grid'];
+export const OVERLAY_KEYS: readonly (keyof Overlays)[] = [
+  'polygon',
+  'comb',
+  'ticks',
+  'dots',
+  'continuity',
+  'grid',
+  'intersections',
+];
 
 /** The window of Graph mode: the channel shown, and the time range t0…t1 (s) and value range v0…v1 it shows. */
 export interface GraphWindow {
@@ -244,6 +254,7 @@ export const DEFAULT_OVERLAYS: Overlays = {
   dots: false,
   continuity: true,
   grid: true,
+  intersections: false,
 };
 
 export function vec(x: number, y: number): Vec {

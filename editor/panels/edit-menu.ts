@@ -19,6 +19,7 @@ export class EditMenu {
       'select-all': () => actions.selectAll(),
       join: () => actions.join(),
       split: () => actions.split(),
+      'split-intersections': () => actions.splitAtIntersections(),
       reverse: () => actions.reverse(),
       straighten: () => actions.straighten(),
       delete: () => actions.deleteSelection(false),

@@ -18,6 +18,7 @@ const OVERLAY_NAMES: Readonly<Record<keyof Overlays, string>> = {
   dots: 'Speed dots',
   continuity: 'Continuity classes',
   grid: 'Grid',
+  intersections: 'Intersections',
 };
 
 export class Toolbar {

@@ -9,6 +9,7 @@ import type { Session } from '../model/types.ts';
 import { handle, KNOT_RADIUS, knotPath, pill, TIP_RADIUS } from './glyphs.ts';
 import { drawGrid } from './grid.ts';
 import { handleTip, isVisible, visibleHandles } from './handles.ts';
+import { drawIntersections } from './intersections-overlay.ts';
 import { drawComb, drawPolygon, drawTicks, strokeSpline, visibleSegments } from './overlays.ts';
 import type { Palette } from './palette.ts';
 import type { SceneRange } from './scene-cache.ts';
@@ -49,6 +50,8 @@ export function drawSplineScene(
   const others = otherKnotsOnScreen(session, view);
   if (!range.only) drawOtherPaths(ctx, ratio, view, session, pal, others);
   drawActive(ctx, view, session, pal, others, range);
+  // The marks depend on every path: drawn whole, on top, in every frame (a drag's too), never in its static layer.
+  if (ov.intersections && !range.skip) drawIntersections(ctx, view, session.content.doc, pal);
   if (!range.skip) drawSelectionFrame(ctx, view, session, pal);
 }
 
