@@ -95,3 +95,23 @@ test('the overlay counts crossings live; X splits the active path at them, one u
   expectNoProblems(ep);
   await ep.close();
 });
+
+test('each kind has its own mark: a touch, the two ends of an overlap, crossings', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const kinds = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 400 250">
+    <circle cx="100" cy="100" r="50"/>
+    <path d="M 0 150 L 200 150"/>
+    <path d="M 250 60 L 350 60"/>
+    <path d="M 300 60 L 400 60 M 330 20 L 330 120"/>
+  </svg>`;
+  await page.setInputFiles('#file', { name: 'kinds.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(kinds) });
+  await expect.poll(() => data(page, 'paths')).toBe('4');
+  await page.check('input[data-overlay="intersections"]');
+  // The tangent touches the circle at (100, 150); the two horizontal lines overlap on 300…350 (2 ends); the vertical
+  // line crosses both of them at x = 330, inside the overlap.
+  await expect.poll(() => data(page, 'intersections')).toBe('5');
+  await shot(page, 'e2e-intersections-kinds');
+  expectNoProblems(ep);
+  await ep.close();
+});
