@@ -115,3 +115,24 @@ test('each kind has its own mark: a touch, the two ends of an overlap, crossings
   expectNoProblems(ep);
   await ep.close();
 });
+
+test('a document above the segment limit is searched in part, and the overlay says so', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  // A first path of 10 segments crossing a second once, then a zigzag of 4,000 segments: 4,010 > 4,000.
+  const zigzag = Array.from({ length: 4000 }, (_, i) => `L ${i + 1} ${i % 2 === 0 ? 10 : 0}`).join(' ');
+  const big = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 4000 100">
+    <path d="M 0 50 ${Array.from({ length: 10 }, (_, i) => `L ${(i + 1) * 10} 50`).join(' ')}"/>
+    <path d="M 50 40 L 50 60"/>
+    <path d="M 0 0 ${zigzag}"/>
+  </svg>`;
+  await page.setInputFiles('#file', { name: 'big.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(big) });
+  await expect.poll(() => data(page, 'paths')).toBe('3');
+  await page.check('input[data-overlay="intersections"]');
+  await expect.poll(() => data(page, 'intersections-capped')).toBe('true');
+  expect(await data(page, 'intersections')).toBe('1'); // the first two paths, searched whole
+  expect(await page.textContent('#intersections-count')).toBe('1, capped');
+  expect(await page.getAttribute('#intersections-check', 'title')).toContain('only its first 11 of 4011 segments');
+  expectNoProblems(ep);
+  await ep.close();
+});

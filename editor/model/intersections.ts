@@ -38,8 +38,12 @@ export interface DocIntersections {
   readonly capped: boolean;
 }
 
-/** The most segments the overlay searches (subpaths in drawing order, whole, until the sum passes this). */
-export const MAX_INTERSECTION_SEGMENTS = 20000;
+/**
+ * The most segments the overlay searches (subpaths in drawing order, whole, while the sum stays within this). The
+ * library's self-intersection search of one smooth 2,000-segment spline takes about 0.1 s in Node on this machine
+ * (0.3 s for a zigzag crossing itself 2,700 times), and a drag repeats it every frame for the subpath it moves.
+ */
+export const MAX_INTERSECTION_SEGMENTS = 4000;
 
 type Box = readonly [number, number, number, number];
 interface Cached {
