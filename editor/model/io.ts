@@ -7,6 +7,7 @@
 import { fromSVGPath, type HermiteSpline, parseSVG, splineFromJSON } from 'hermite';
 import { built, builtSegment, type Curve, RULE_NAMES, ruleOptions } from './build.ts';
 import { modelFromSpline, sessionFromJSON } from './document.ts';
+import { importLottie, isLottie } from './lottie.ts';
 import { newPath, withPaths } from './paths.ts';
 import type { FillRule, PathModel, SegmentModel, Session, SplineModel } from './types.ts';
 
@@ -78,19 +79,22 @@ const fromSplines = (splines: HermiteSpline[], what: string, current: Session): 
   fromPaths([{ name: 'Path 1', fillRule: 'nonzero', subpaths: splines }], what, current);
 
 /**
- * Reads text that is a JSON document, one spline's JSON, an SVG file or SVG path data, and opens it over
- * `current`. @throws the library's error (or the editor's, for what the library accepts but the editor cannot use).
+ * Reads text that is a JSON document, one spline's JSON, a Lottie file (`lottie.ts`), an SVG file or SVG path data,
+ * and opens it over `current`. @throws the library's error (or the editor's, for what the library accepts but the editor cannot use).
  */
 export function importText(text: string, name: string, current: Session): Imported {
   const trimmed = text.trim();
   if (trimmed === '') throw new RangeError(`${name} is empty.`);
   if (trimmed[0] === '{' || trimmed[0] === '[') {
     let format: unknown;
+    let parsed: unknown;
     try {
-      format = (JSON.parse(text) as { format?: unknown } | null)?.format;
+      parsed = JSON.parse(text);
+      format = (parsed as { format?: unknown } | null)?.format;
     } catch {
       format = undefined; // the library's parser reports the syntax error below
     }
+    if (isLottie(parsed)) return importLottie(text, name, current); // the library reads its own key limits
     if (format === 'hermite-spline') {
       const spline = splineFromJSON(text);
       if (spline.dimension !== 2)

@@ -11,8 +11,10 @@ import { built } from '../model/build.ts';
 import { previewClip } from '../model/clip-export.ts';
 import { toJSONDocument } from '../model/document.ts';
 import { currentCurve, documentSVG, importText, svgFile, typeScriptSnippet } from '../model/io.ts';
+import { exportLottie, type LottieExport } from '../model/lottie.ts';
 import { animationRange, easingTrack, shiftAnimation } from '../model/track.ts';
 import { $, download } from './dom.ts';
+import { LottiePreview } from './lottie-preview.ts';
 
 /** A file name from a document title. */
 export function slug(title: string): string {
@@ -218,6 +220,37 @@ export class ImportExport {
     } catch (e) {
       this.showError(e instanceof Error ? e.message : String(e), 'Could not export the glTF animation.');
     }
+  }
+
+  #lottiePreview: LottiePreview | null = null;
+
+  /** The document as a Lottie file (`model/lottie.ts`), or null (announced or shown) when there is nothing to write. */
+  #lottie(): LottieExport | null {
+    try {
+      const out = exportLottie(this.#ctx.store.content.doc);
+      if (!out) this.#ctx.announce('Nothing to export: no visible path has two knots');
+      return out;
+    } catch (e) {
+      this.showError(e instanceof Error ? e.message : String(e), 'Could not export the Lottie file.');
+      return null;
+    }
+  }
+
+  /** The visible paths and the rotation and scale channels as a Lottie file, `<title>.lottie.json`. */
+  exportLottie(): void {
+    const out = this.#lottie();
+    if (!out) return;
+    const text = `${JSON.stringify(out.json)}\n`;
+    download(`${slug(this.#ctx.store.content.doc.title)}.lottie.json`, new Blob([text], { type: 'application/json' }));
+    this.#ctx.announce(out.label);
+  }
+
+  /** Plays the Lottie export in a dialog with lottie-web (loaded on first use). */
+  async previewLottie(): Promise<void> {
+    const out = this.#lottie();
+    if (!out) return;
+    this.#lottiePreview ??= new LottiePreview();
+    await this.#lottiePreview.open(out.json, out.label);
   }
 
   /** The progress channel as a CSS `linear()` easing (its time scaled to 0…1), copied (or shown to copy). */

@@ -76,6 +76,8 @@ export class Toolbar {
     item('#copy-ts', () => void io.copySnippet());
     item('#export-track-glb', () => io.exportTrackGLB());
     item('#copy-css', () => void io.copyCSSEasing());
+    item('#export-lottie', () => io.exportLottie());
+    item('#preview-lottie', () => void io.previewLottie());
     const rows = [...SHORTCUTS, ...GRAPH_SHORTCUTS].map(([keys, what]) => {
       const tr = document.createElement('tr');
       const th = document.createElement('th');
