@@ -161,6 +161,22 @@ test('Export › Lottie file reads back with fromLottie as the same paths; the p
   await shot(page, 'lottie-preview');
   await page.click('#lottie-dialog button[type="submit"]');
   await expect.poll(() => page.locator('#lottie-stage svg').count()).toBe(0);
+
+  // Opening the exported file again: the same paths (moved by the layer's placement in the composition) and the
+  // rotation and scale channels key for key. The writer's easing handles are fractions of each interval, so times,
+  // values and slopes come back to rounding (1e-9 relative).
+  await openFile(page, name, data.toString('utf8'));
+  await expect.poll(() => page.textContent('#status')).toContain(`Imported ${name} (Lottie`);
+  expect((await hookPaths(page)).length).toBe(visible.length);
+  const again = readAnimationJSON((await snapshot(page)).extensions?.['editor.animation'], 'animation');
+  for (const c of ['rotation', 'scale'] as const) {
+    expect(again[c].length).toBe(anim[c].length);
+    for (const [i, k] of again[c].entries()) {
+      const want = anim[c][i]!;
+      expect(k.t).toBeCloseTo(want.t, 9);
+      expect(k.v).toBeCloseTo(want.v, 9);
+    }
+  }
   expectNoProblems(ep);
   await ep.close();
 });

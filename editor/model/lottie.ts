@@ -3,7 +3,7 @@
  *
  * Import: every shape group becomes a path, placed where the composition shows it at its in point (its layer's
  * transform, with the parents', applied exactly: `lottieLayerTransform`). Graph mode's channels are progress, rotation
- * and scale, so of the animated transform tracks the first rotation becomes the rotation channel (degrees clockwise
+ * and scale, so of the animated transform tracks the first rotation (the first whose value changes, if any) becomes the rotation channel (degrees clockwise
  * on screen, as in Lottie) and the first scale's x dimension the scale channel (percent / 100); every key keeps its
  * time, value, slopes, weights, interpolation and tangent mode, so the channel is the track exactly. The other
  * animated tracks (positions, anchors, opacity, the other layers' rotations and scales) are named in the status.
@@ -21,6 +21,7 @@ import {
   type HermiteSpline,
   KeyframeTrack,
   type LottieImport,
+  type LottieTrackInfo,
   lottieLayerTransform,
   toLottie,
 } from 'hermite';
@@ -92,8 +93,16 @@ export function importLottie(value: unknown, name: string, current: Session): Lo
   const paths = shapePaths(anim);
   if (paths.length === 0) throw new RangeError(`${name} has no shape path to edit (no sh, el or rc in a shape layer).`);
   const animated = anim.tracks.filter((t) => t.property !== 'path' && anim.clip.tracks.get(t.name)!.keyCount > 1);
-  const rotation = animated.find((t) => t.property === 'rotation');
-  const scale = animated.find((t) => t.property === 'scale' && t.dimensions[0] === 0);
+  // The first track that changes its value, else the first animated one.
+  const varies = (name: string) => {
+    const track = anim.clip.tracks.get(name)!;
+    const v0 = track.keyValue(0)[0];
+    return Array.from({ length: track.keyCount }, (_, i) => track.keyValue(i)[0]).some((v) => v !== v0);
+  };
+  const pick = (ok: (t: LottieTrackInfo) => boolean) =>
+    animated.find((t) => ok(t) && varies(t.name)) ?? animated.find(ok);
+  const rotation = pick((t) => t.property === 'rotation');
+  const scale = pick((t) => t.property === 'scale' && t.dimensions[0] === 0);
   const old = current.content.doc.animation;
   const animation: Animation = {
     ...old,
