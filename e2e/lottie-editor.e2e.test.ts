@@ -1,6 +1,6 @@
 /**
- * Lottie in the editor, in Chromium: importing a real file (its shapes become paths, its animated scale a Graph
- * channel, one undo step), bad files that change nothing, the export read back with the library's `fromLottie`,
+ * Lottie in the editor, in Chromium: importing a real file by the file picker, paste and drop (its shapes become
+ * paths, its animated scale a Graph channel, one undo step), bad files that change nothing, the export read back with the library's `fromLottie`,
  * and the preview dialog that loads lottie-web in its own chunk and renders an `<svg>`.
  */
 import { readFile } from 'node:fs/promises';
@@ -82,6 +82,26 @@ test('a Lottie file opens: its shapes as paths, its animated scale in Graph, one
   await page.click('#mode-spline');
   await page.click('#undo');
   await expect.poll(() => hookPaths(page)).toEqual(before);
+
+  // Paste and drop open it the same way.
+  await page.evaluate((t) => {
+    const data = new DataTransfer();
+    data.setData('text/plain', t);
+    document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true }));
+  }, text);
+  await expect.poll(async () => (await hookPaths(page)).length).toBe(ours.shapes.length);
+  expect(await page.textContent('#status')).toContain('Imported pasted text (Lottie');
+  await page.click('#undo');
+  await expect.poll(() => hookPaths(page)).toEqual(before);
+  await page.evaluate((t) => {
+    const data = new DataTransfer();
+    data.items.add(new File([t], 'dropped.json', { type: 'application/json' }));
+    document
+      .querySelector('#view')!
+      .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, text);
+  await expect.poll(async () => (await hookPaths(page)).length).toBe(ours.shapes.length);
+  expect(await page.textContent('#status')).toContain('Imported dropped.json (Lottie');
   expectNoProblems(ep);
   await ep.close();
 });
