@@ -179,7 +179,7 @@ function channelTrack(keys: readonly TrackKey[], dims: number, factor: number): 
 }
 
 /** The parts of the written Lottie JSON that the export reads or styles. */
-interface LottieJSON {
+interface StyledLottie {
   meta?: { hermite?: { tracks?: { written: string }[] } };
   layers?: { shapes?: { it?: { ty?: string; o?: { k: number } }[] }[] }[];
 }
@@ -191,7 +191,7 @@ const INK = [0x1f / 255, 0x2a / 255, 0x44 / 255, 1];
  * Styles the written groups as the SVG export draws paths: a 3 px round stroke, and a light fill (12 %) only for a
  * path with a closed subpath (the writer fills every group opaque black). The fill item stays, with its fill rule.
  */
-function stylePaths(json: LottieJSON, paths: readonly HermitePath[]): void {
+function stylePaths(json: StyledLottie, paths: readonly HermitePath[]): void {
   const groups = (json.layers ?? []).flatMap((l) => l.shapes ?? []);
   groups.forEach((g, i) => {
     const items = g.it;
@@ -256,7 +256,7 @@ export function exportLottie(doc: Doc): LottieExport | null {
   const json = toLottie(
     { clip, name, paths: paths.map((path) => ({ layer: LOTTIE_LAYER, path })) },
     { frameRate: LOTTIE_EXPORT_FPS, width, height },
-  ) as LottieJSON;
+  ) as unknown as StyledLottie;
   stylePaths(json, paths);
   const report = json.meta?.hermite?.tracks ?? [];
   const notExact = report.filter((r) => r.written !== 'exact' && r.written !== 'split').length;
