@@ -265,7 +265,12 @@ describe('documents saved before document extensions (app version 1)', () => {
   const v1 = fixture('editor-v1.hermite.json');
   // The single-spline editor's session, and that spline as the one path of a document of paths.
   const single: Session = JSON.parse(fixture('editor-v1.session.json'));
-  const opened: Session = { ...single, content: { ...single.content, doc: singlePathDoc(single.content.doc) } };
+  // The fixture is the record of what that editor opened; overlays added since open off (here: intersections).
+  const opened: Session = {
+    ...single,
+    overlays: { ...single.overlays, intersections: false },
+    content: { ...single.content, doc: singlePathDoc(single.content.doc) },
+  };
 
   test('an old document opens as the editor that saved it opened it, and is saved again as version 2', () => {
     const meta = JSON.parse(v1).meta;
