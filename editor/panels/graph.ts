@@ -41,6 +41,7 @@ import {
 import { readPalette } from '../view/palette.ts';
 import { $, setText } from './dom.ts';
 import { drawGraph } from './graph-draw.ts';
+import { EasingPanel } from './graph-easing.ts';
 import { FPS } from './graph-gesture.ts';
 import { installGraphKeys } from './graph-keys.ts';
 import { GraphPointer } from './graph-pointer.ts';
@@ -77,6 +78,7 @@ export class GraphView {
     time: $('#graph-time', HTMLOutputElement),
   };
   readonly #pointer: GraphPointer;
+  readonly #easing: EasingPanel;
   #fallback: GraphWindow | null = null;
   #box: { x0: number; y0: number; x1: number; y1: number } | null = null;
   #time = 0;
@@ -96,6 +98,12 @@ export class GraphView {
       el.before.add(new Option(m, m));
       el.after.add(new Option(m, m));
     }
+    this.#easing = new EasingPanel({
+      store,
+      announce,
+      channel: () => this.channel,
+      selected: () => this.#selected(),
+    });
     this.#pointer = new GraphPointer({
       store,
       canvas: this.#canvas,
@@ -358,6 +366,7 @@ export class GraphView {
     const w = this.#win();
     d.graphWindow = [w.t0, w.t1, w.v0, w.v1].join(',');
     if (on) this.draw();
+    this.#easing.update();
   }
 
   draw(): void {
