@@ -16,9 +16,20 @@ export function setText(el: Element, text: string): void {
 
 /** Sets a number input unless the user is typing in it. */
 export function setNumber(input: HTMLInputElement, value: number | null, digits = 3): void {
-  if (document.activeElement === input) return;
   const text = value === null || !Number.isFinite(value) ? '' : String(Number(value.toFixed(digits)));
+  input.dataset.value = text; // what a cleared field goes back to (restoreBlank)
+  if (document.activeElement === input) return;
   if (input.value !== text) input.value = text;
+}
+
+/**
+ * A number field left empty (or unreadable) gets back the value the model last gave it (`data-value`, kept by
+ * {@link setNumber}); true when it did, so the caller applies nothing.
+ */
+export function restoreBlank(input: HTMLInputElement): boolean {
+  if (input.value.trim() !== '' && Number.isFinite(input.valueAsNumber)) return false;
+  input.value = input.dataset.value ?? '';
+  return true;
 }
 
 /** Sets a range input and its output. */
@@ -55,8 +66,7 @@ export function bindSlider(
 /** Binds a number field: Enter or leaving the field commits it. */
 export function bindNumber(input: HTMLInputElement, apply: (value: number) => void): void {
   input.addEventListener('change', () => {
-    const v = input.valueAsNumber;
-    if (Number.isFinite(v)) apply(v);
+    if (!restoreBlank(input)) apply(input.valueAsNumber);
   });
   input.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') input.dispatchEvent(new Event('change'));

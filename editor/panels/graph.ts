@@ -39,7 +39,7 @@ import {
   type TrackKey,
 } from '../model/types.ts';
 import { readPalette } from '../view/palette.ts';
-import { $, setText } from './dom.ts';
+import { $, restoreBlank, setText } from './dom.ts';
 import { drawGraph } from './graph-draw.ts';
 import { EasingPanel } from './graph-easing.ts';
 import { FPS } from './graph-gesture.ts';
@@ -158,13 +158,13 @@ export class GraphView {
         this.#edit(setWrap(store.content, this.channel, side, el[side].value as WrapMode)),
       );
     }
-    el.t.addEventListener('change', () => this.#field('t'));
-    el.v.addEventListener('change', () => this.#field('v'));
+    el.t.addEventListener('change', () => restoreBlank(el.t) || this.#field('t'));
+    el.v.addEventListener('change', () => restoreBlank(el.v) || this.#field('v'));
     el.mode.addEventListener('change', () => this.#applyModes(el.mode.value as KeyMode));
     el.interp.addEventListener('change', () => this.#applyInterp(el.interp.value as KeyInterp));
     const weights = () => {
       const i = this.#selected()[0];
-      if (i === undefined) return;
+      if (i === undefined || restoreBlank(el.inW) || restoreBlank(el.outW)) return;
       this.#edit(setKeyWeights(store.content, this.channel, i, Number(el.inW.value), Number(el.outW.value)));
     };
     el.inW.addEventListener('change', weights);
@@ -341,16 +341,24 @@ export class GraphView {
     el.mode.disabled = el.interp.disabled = el.del.disabled = !first;
     const weighted = one?.mode === 'weighted';
     el.inW.disabled = el.outW.disabled = !weighted;
+    // data-value: what a field cleared and entered goes back to (restoreBlank).
+    el.t.dataset.value = one ? fmt(one.t) : '';
+    el.v.dataset.value = first && sel.every((i) => keys[i]?.v === first.v) ? fmt(first.v) : '';
+    el.inW.dataset.value = one ? fmt(one.inW) : '';
+    el.outW.dataset.value = one ? fmt(one.outW) : '';
     if (one && document.activeElement !== el.t) el.t.value = fmt(one.t);
     if (!one) el.t.value = '';
     if (!first) el.v.value = '';
-    if (first && document.activeElement !== el.v)
-      el.v.value = sel.every((i) => keys[i]?.v === first.v) ? fmt(first.v) : '';
+    if (first && document.activeElement !== el.v) el.v.value = el.v.dataset.value;
     el.mode.value = first && sel.every((i) => keys[i]?.mode === first.mode) ? first.mode : '';
     el.interp.value = first && sel.every((i) => keys[i]?.interp === first.interp) ? first.interp : '';
     if (one) {
       if (document.activeElement !== el.inW) el.inW.value = fmt(one.inW);
       if (document.activeElement !== el.outW) el.outW.value = fmt(one.outW);
+    } else {
+      el.inW.value = el.outW.value = ''; // no key: no weight to show
+    }
+    if (one) {
       const [inS, outS] = resolvedSlopes(keys, sel[0]!, anim.wrap[this.channel]);
       setText(el.slopes, `slope in ${fmt(inS)} · out ${fmt(outS)} per s`);
     } else setText(el.slopes, '');

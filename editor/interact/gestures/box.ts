@@ -20,7 +20,10 @@ export function boxSelect(ctx: EditorContext, from: Vec, add: boolean): CanvasGe
       const box = ctx.transient.box;
       ctx.transient.box = null;
       if (!dragged || !box) {
-        if (!add) ctx.store.select(null);
+        if (!add && ctx.store.content.selection) {
+          ctx.store.select(null);
+          ctx.announce('Nothing selected'); // replaces a stale "Selected knot P3" in the status line
+        }
         ctx.renderer.invalidate(false, true);
         return;
       }

@@ -1,0 +1,72 @@
+/**
+ * Rough edges of issue 16, each with real input: an empty-canvas click clears the "Selected knot P3" status; a
+ * cleared number field gets its value back on Enter (knot x, key value, key weight) without editing anything; the
+ * In/Out weight fields are blank and disabled with no key selected.
+ */
+import type { Page } from 'playwright-core';
+import { expect, test } from 'vitest';
+import { expectNoProblems, knotClient, openEditor, snapshot, useHarness } from './editor.ts';
+
+const h = useHarness();
+
+const depth = async (page: Page) => Number(await page.getAttribute('#editor', 'data-undo-depth'));
+
+test('spline mode: an empty-canvas click clears the selection status; a cleared x field comes back on Enter', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const k = await knotClient(page, 3);
+  await page.mouse.click(k.x, k.y);
+  await expect.poll(() => page.textContent('#status')).toMatch(/^Selected knot P3/);
+  const x = await page.inputValue('#knot-x');
+  const before = JSON.stringify(await snapshot(page));
+  const d = await depth(page);
+  await page.fill('#knot-x', '');
+  await page.press('#knot-x', 'Enter');
+  expect(await page.inputValue('#knot-x')).toBe(x);
+  expect(await depth(page)).toBe(d);
+  expect(JSON.stringify(await snapshot(page))).toBe(before);
+  // A corner of the canvas, far from the curve.
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.click(box.x + 12, box.y + box.height - 12);
+  await expect.poll(() => page.textContent('#status')).toBe('Nothing selected');
+  expectNoProblems(ep);
+  await ep.close();
+});
+
+test('graph mode: weight fields blank without a key; a cleared value or weight field comes back on Enter', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  await page.click('#mode-graph');
+  expect(await page.inputValue('#key-in-w')).toBe('');
+  expect(await page.isDisabled('#key-in-w')).toBe(true);
+  await page.focus('#graph');
+  await page.keyboard.press('Tab'); // key 0
+  await page.keyboard.press('Tab'); // key 1
+  expect(await page.getAttribute('#editor', 'data-key-selection')).toBe('1');
+  expect(await page.inputValue('#key-in-w')).toBe('0.3333');
+  const v = await page.inputValue('#key-v');
+  expect(v).toBe('0.35');
+  const d = await depth(page);
+  await page.fill('#key-v', '');
+  await page.press('#key-v', 'Enter');
+  expect(await page.inputValue('#key-v')).toBe(v);
+  expect(await depth(page)).toBe(d);
+  // A weighted key's weight field, cleared, also comes back.
+  await page.selectOption('#key-mode', 'weighted');
+  expect(await page.isDisabled('#key-out-w')).toBe(false);
+  const w = await page.inputValue('#key-out-w');
+  const d2 = await depth(page);
+  await page.fill('#key-out-w', '');
+  await page.press('#key-out-w', 'Enter');
+  expect(await page.inputValue('#key-out-w')).toBe(w);
+  expect(await depth(page)).toBe(d2);
+  // Escape on the graph deselects: the weight fields go blank and disabled again.
+  await page.focus('#graph');
+  await page.keyboard.press('Escape');
+  await expect.poll(() => page.getAttribute('#editor', 'data-key-selection')).toBe('');
+  expect(await page.inputValue('#key-in-w')).toBe('');
+  expect(await page.inputValue('#key-out-w')).toBe('');
+  expect(await page.isDisabled('#key-out-w')).toBe(true);
+  expectNoProblems(ep);
+  await ep.close();
+});
