@@ -5,7 +5,7 @@
  */
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
-import { expectNoProblems, knotClient, openEditor, snapshot, useHarness } from './editor.ts';
+import { ARTIFACTS, expectNoProblems, knotClient, openEditor, snapshot, useHarness } from './editor.ts';
 
 const h = useHarness();
 
@@ -67,6 +67,29 @@ test('graph mode: weight fields blank without a key; a cleared value or weight f
   expect(await page.inputValue('#key-in-w')).toBe('');
   expect(await page.inputValue('#key-out-w')).toBe('');
   expect(await page.isDisabled('#key-out-w')).toBe(true);
+  expectNoProblems(ep);
+  await ep.close();
+});
+
+test('a failed import says what went wrong in a sentence, with the library’s message under Details', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  await page.evaluate(() => {
+    const data = new DataTransfer();
+    data.setData('text/plain', 'h 10 v 10');
+    document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true }));
+  });
+  await expect.poll(() => page.isVisible('#error')).toBe(true);
+  expect(await page.textContent('#error-summary')).toBe(
+    'The SVG path data is not valid: it must start with a move (M) and have all its numbers.',
+  );
+  // The detail is there but folded: one click on Details shows it.
+  expect(await page.isVisible('#error-text')).toBe(false);
+  expect(await page.textContent('#error-text')).toMatch(/^pasted text: .*moveto/);
+  await page.click('#error summary');
+  expect(await page.isVisible('#error-text')).toBe(true);
+  await page.locator('#error').screenshot({ path: `${ARTIFACTS}e2e-error-banner.png` });
+  await page.click('#error-close');
   expectNoProblems(ep);
   await ep.close();
 });

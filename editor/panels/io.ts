@@ -13,6 +13,7 @@ import { toJSONDocument } from '../model/document.ts';
 import { currentCurve, documentSVG, importText, svgFile, typeScriptSnippet } from '../model/io.ts';
 import { animationRange, easingTrack, shiftAnimation } from '../model/track.ts';
 import { $, download } from './dom.ts';
+import { peopleText } from './error-text.ts';
 
 /** A file name from a document title. */
 export function slug(title: string): string {
@@ -127,7 +128,8 @@ export class ImportExport {
   showError(message: string, title = 'Could not import.'): void {
     const el = this.#el;
     $('#error-title', HTMLElement).textContent = title;
-    el.text.textContent = message;
+    el.text.textContent = message; // the library's detail, under "Details"
+    $('#error-summary', HTMLElement).textContent = peopleText(message, title.startsWith('Could not import'));
     el.banner.hidden = false;
     document.getElementById('editor')!.dataset.error = message;
   }
