@@ -9,7 +9,7 @@
  *   `splineViewX/Y/Scale`, `segmentViewX/Y/Scale`, `graphViewX/Y/Scale` (world centre and CSS pixels per unit),
  *   `soloKnot` (`'x,y'` or `'x,y,z'`, a first knot alone) and `dock3d` (`true` while the 3D dock is open);
  * - document `extensions`: `editor.animation` (Graph mode's channels) and `editor.graphWindow` (its window), see
- *   `animation-meta.ts`;
+ *   `animation-meta.ts`; `editor.sweep3d` (the 3D dock's frames and radius, once picked);
  * - `spline` entry `meta`: `role`, `alpha`, `tension` (cardinal), `closed`; its `extensions`: `editor.knots`, the
  *   knot modes, the manual knots' handles, the knot heights and TCB values (see `knot-state.ts`);
  * - `segment` entry `meta`: `role`, `weight`, `handleScale`, `basis`.
@@ -63,6 +63,7 @@ import {
   type Selection,
   type Session,
   type SplineModel,
+  type Sweep3dSettings,
   type Vec,
   type ViewModel,
 } from './types.ts';
@@ -74,6 +75,17 @@ export const APP_VERSION = 2;
 /** The extensions of the editor's document (module header). */
 const ANIMATION = 'editor.animation';
 const GRAPH_WINDOW = 'editor.graphWindow';
+/** The 3D dock's frames and radius: `{ "frames": "rmf" | "frenet", "radius": number | null }`. */
+const SWEEP3D = 'editor.sweep3d';
+
+/** The saved 3D dock settings, or null when absent or not readable (the dock's defaults then apply). */
+function readSweep3d(v: unknown): Sweep3dSettings | null {
+  if (typeof v !== 'object' || v === null) return null;
+  const { frames, radius } = v as { frames?: unknown; radius?: unknown };
+  if (frames !== 'rmf' && frames !== 'frenet') return null;
+  const r = typeof radius === 'number' && Number.isFinite(radius) && radius > 0 ? radius : null;
+  return { frames, radius: r };
+}
 
 export function selectionToString(s: Selection): string {
   if (!s) return '';
@@ -168,6 +180,7 @@ export function toDocument(session: Session): HermiteDocument {
     [ANIMATION]: animationToJSON(doc.animation),
     ...(session.graph ? { [GRAPH_WINDOW]: graphWindowToJSON(session.graph) } : {}),
     ...(paths ? { [PATHS]: paths.value } : {}),
+    ...(session.sweep3d ? { [SWEEP3D]: { frames: session.sweep3d.frames, radius: session.sweep3d.radius } } : {}),
   };
   const entries = [splineEntry(doc.spline), segmentEntry(doc.segment), ...(paths?.entries ?? [])].filter(
     (e) => e !== null,
@@ -400,6 +413,7 @@ export function sessionFromDocument(doc: HermiteDocument, current: Session): Ses
     overlays: readOverlays(meta.overlays),
     ...(graphWindow ? { graph: graphWindow } : {}),
     ...(meta.dock3d === true ? { dock3d: true } : {}),
+    ...(readSweep3d(doc.extensions?.[SWEEP3D]) ? { sweep3d: readSweep3d(doc.extensions?.[SWEEP3D]) } : {}),
   };
 }
 

@@ -5,7 +5,7 @@
  */
 import type { Edit } from './commands.ts';
 import { History, type Step } from './history.ts';
-import type { Content, GraphWindow, Mode, Overlays, Selection, Session, ViewModel } from './types.ts';
+import type { Content, GraphWindow, Mode, Overlays, Selection, Session, Sweep3dSettings, ViewModel } from './types.ts';
 
 /** What a change touched, so listeners redraw only what depends on it. */
 export type Change = 'content' | 'selection' | 'mode' | 'view' | 'overlays' | 'load';
@@ -19,6 +19,7 @@ export class Store {
   #overlays: Overlays;
   #graph: GraphWindow | null;
   #dock3d: boolean;
+  #sweep3d: Sweep3dSettings | null;
   #revision = 0;
   readonly #listeners = new Set<Listener>();
 
@@ -29,6 +30,7 @@ export class Store {
     this.#overlays = session.overlays;
     this.#graph = session.graph ?? null;
     this.#dock3d = session.dock3d ?? false;
+    this.#sweep3d = session.sweep3d ?? null;
   }
 
   get session(): Session {
@@ -39,7 +41,20 @@ export class Store {
       overlays: this.#overlays,
       graph: this.#graph,
       dock3d: this.#dock3d,
+      sweep3d: this.#sweep3d,
     };
+  }
+
+  /** The 3D dock's frames and radius (saved with the session; null until the user picks them). */
+  get sweep3d(): Sweep3dSettings | null {
+    return this.#sweep3d;
+  }
+
+  setSweep3d(settings: Sweep3dSettings): void {
+    const s = this.#sweep3d;
+    if (s && s.frames === settings.frames && s.radius === settings.radius) return;
+    this.#sweep3d = settings;
+    this.#emit('view');
   }
 
   /** Whether the 3D dock is open (saved, so a reload reopens it). */

@@ -235,6 +235,14 @@ export interface Session {
   readonly graph?: GraphWindow | null;
   /** Spline mode's 3D dock is open. */
   readonly dock3d?: boolean;
+  /** The 3D dock's frames and tube radius (world units; null: the dock's default for the path), once chosen. */
+  readonly sweep3d?: Sweep3dSettings | null;
+}
+
+/** The 3D dock's choices that are saved: the sweep's frames and the profile radius. */
+export interface Sweep3dSettings {
+  readonly frames: 'rmf' | 'frenet';
+  readonly radius: number | null;
 }
 
 export const DEFAULT_OVERLAYS: Overlays = {

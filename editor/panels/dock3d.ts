@@ -37,7 +37,12 @@ export class SweepDock {
   /** Loads the sweep panel once (three.js comes with it). */
   #load(): Promise<SweepPanel> {
     this.#loading ??= import('./sweep3d/index.ts').then(({ createSweepPanel }) => {
-      const panel = createSweepPanel(this.#host, { fileName: () => slug(this.#ctx.store.content.doc.title) });
+      const { store } = this.#ctx;
+      const panel = createSweepPanel(this.#host, {
+        fileName: () => slug(store.content.doc.title),
+        onSettings: (s) => store.setSweep3d(s), // saved in the document's `editor.sweep3d` extension
+      });
+      if (store.sweep3d) panel.setFrames(store.sweep3d.frames);
       this.#panel = panel;
       this.#host.dataset.loaded = 'true';
       return panel;
@@ -100,7 +105,8 @@ export class SweepDock {
     const spline = built(model).spline;
     if (!spline) return;
     const heights = model.knots.map((k) => k.z);
-    panel.update({ path2d: spline, heights });
+    const radius = store.sweep3d?.radius;
+    panel.update({ path2d: spline, heights, ...(radius ? { radius } : {}) });
     this.#host.dataset.heights = heights.join(',');
     this.#last = performance.now(); // the interval runs from the end of a rebuild
   }

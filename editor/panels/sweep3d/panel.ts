@@ -55,6 +55,8 @@ export interface SweepPanelOptions {
   renderer?: 'auto' | RendererKind;
   /** The base name of the panel's OBJ and GLB downloads (both alike); default 'sweep'. */
   fileName?(): string;
+  /** Called when the user picks frames or lets go of the radius slider (to save them). */
+  onSettings?(settings: { frames: FrameKind; radius: number | null }): void;
 }
 
 const html = <K extends keyof HTMLElementTagNameMap>(
@@ -190,8 +192,16 @@ export function createSweepPanel(host: HTMLElement, options: SweepPanelOptions =
     root.dataset.radius = String(radius);
   };
 
-  rmf.addEventListener('click', () => panel.setFrames('rmf'));
-  frenet.addEventListener('click', () => panel.setFrames('frenet'));
+  const settingsChanged = () => options.onSettings?.({ frames, radius: radius ?? null });
+  rmf.addEventListener('click', () => {
+    panel.setFrames('rmf');
+    settingsChanged();
+  });
+  frenet.addEventListener('click', () => {
+    panel.setFrames('frenet');
+    settingsChanged();
+  });
+  slider.addEventListener('change', settingsChanged);
   slider.addEventListener('input', () => {
     radius = Number(slider.value);
     radiusOut.textContent = fmt(radius);
