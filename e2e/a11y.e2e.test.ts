@@ -1,6 +1,7 @@
 /**
  * An accessibility audit with axe-core (a devDependency, injected into the page) in every mode of the editor, with
- * a knot selected, the 3D dock open and the Export menu open: no serious or critical violation.
+ * a knot selected, the 3D dock open, the Export menu open and the Easing section in use: no serious or critical
+ * violation.
  */
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
@@ -52,6 +53,10 @@ test('axe-core finds no serious or critical violation in any mode', async () => 
   ).toBe(0);
   await page.click('#mode-graph');
   found.graph = await audit(page);
+  // The Easing section with a segment shown (its cubic-bezier() field and Copy enabled) and a comparison lane.
+  await page.click('#easing-apply');
+  await page.selectOption('#easing-compare', 'back-out');
+  found['graph, easing'] = await audit(page);
   expect(found).toEqual({
     spline: [],
     'spline, knot selected': [],
@@ -59,6 +64,7 @@ test('axe-core finds no serious or critical violation in any mode', async () => 
     '3D dock': [],
     segment: [],
     graph: [],
+    'graph, easing': [],
   });
   await ep.close();
 });
