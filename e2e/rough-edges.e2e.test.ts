@@ -1,11 +1,22 @@
 /**
  * Rough edges of issue 16, each with real input: an empty-canvas click clears the "Selected knot P3" status; a
  * cleared number field gets its value back on Enter (knot x, key value, key weight) without editing anything; the
- * In/Out weight fields are blank and disabled with no key selected.
+ * In/Out weight fields are blank and disabled with no key selected; a failed import explains itself in a sentence;
+ * double-click insert names the knots it made manual.
  */
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
-import { ARTIFACTS, expectNoProblems, knotClient, openEditor, snapshot, useHarness } from './editor.ts';
+import {
+  ARTIFACTS,
+  expectNoProblems,
+  knotClient,
+  knotStateOf,
+  openEditor,
+  snapshot,
+  splineOf,
+  toClient,
+  useHarness,
+} from './editor.ts';
 
 const h = useHarness();
 
@@ -90,6 +101,29 @@ test('a failed import says what went wrong in a sentence, with the library’s m
   expect(await page.isVisible('#error-text')).toBe(true);
   await page.locator('#error').screenshot({ path: `${ARTIFACTS}e2e-error-banner.png` });
   await page.click('#error-close');
+  expectNoProblems(ep);
+  await ep.close();
+});
+
+test('double-click insert says which knots stopped being auto to keep the shape', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  const doc0 = await snapshot(page);
+  const s0 = splineOf(doc0);
+  const before = knotStateOf(doc0).modes;
+  const p = s0.point((s0.knots[1]! + s0.knots[2]!) / 2);
+  const c = await toClient(page, p[0]!, p[1]!);
+  await page.mouse.dblclick(c.x, c.y);
+  await expect.poll(() => page.getAttribute('#editor', 'data-knots')).toBe(String(s0.pointCount + 1));
+  const after = knotStateOf(await snapshot(page)).modes;
+  // The knots that were auto ('a') and are not now: the new P2 and its neighbours, each named in the status.
+  const was = [...before.slice(0, 2), 'a', ...before.slice(2)];
+  const frozen = [...after].flatMap((m, i) => (was[i] === 'a' && m !== 'a' ? [`P${i}`] : []));
+  expect(frozen.length).toBeGreaterThan(0);
+  const status = (await page.textContent('#status')) ?? '';
+  expect(status).toMatch(/^Inserted P2 on the curve; to keep the shape, .* \(were auto\)/);
+  for (const name of frozen) expect(status).toMatch(new RegExp(`\\b${name} (G1|G0|C1)\\b`));
+  expect(status.match(/\bP\d+ (G1|G0|C1)\b/g)!.length).toBe(frozen.length);
   expectNoProblems(ep);
   await ep.close();
 });

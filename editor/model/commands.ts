@@ -129,7 +129,8 @@ const sameR = (a: Vec, b: Vec) => {
  * neighbours keep the tangents `insertKnot` gives them, as manual knots (G1, or G0 where a neighbour was broken).
  * With a local rule, any other auto knot whose tangents the new point would change (an end knot, whose natural end
  * condition reads its neighbour's rule tangent, or Akima's second neighbours) keeps its tangents as a manual knot
- * too. The natural rule is global: its auto knots stay auto and follow the new point.
+ * too. The natural rule is global: its auto knots stay auto and follow the new point. The label names every knot
+ * that stopped being auto, and its new mode.
  */
 export function insertKnotAt(c: Content, u: number): Edit | null {
   const model = c.doc.spline;
@@ -173,7 +174,13 @@ export function insertKnotAt(c: Content, u: number): Edit | null {
     }
     if (changed) next = { ...model, knots: frozen };
   }
-  return withSpline(c, next, `Inserted ${knotName(j)} on the curve`, { kind: 'knot', index: j });
+  // Say which knots stopped being auto (the shape is kept by freezing their tangents): nothing changes silently.
+  const frozen = next.knots
+    .map((k, idx) => ({ k, idx, was: idx === j ? 'auto' : model.knots[idx < j ? idx : idx - 1]!.mode }))
+    .filter(({ k, was }) => was === 'auto' && k.mode !== 'auto')
+    .map(({ k, idx }) => `${knotName(idx)} ${k.mode}`);
+  const note = frozen.length ? `; to keep the shape, ${frozen.join(', ')} (were auto)` : '';
+  return withSpline(c, next, `Inserted ${knotName(j)} on the curve${note}`, { kind: 'knot', index: j });
 }
 
 export function setKnotMode(c: Content, i: number, mode: KnotMode): Edit | null {
