@@ -2,12 +2,13 @@
  * Rough edges of issue 16, each with real input: an empty-canvas click clears the "Selected knot P3" status; a
  * cleared number field gets its value back on Enter (knot x, key value, key weight) without editing anything; the
  * In/Out weight fields are blank and disabled with no key selected; a failed import explains itself in a sentence;
- * double-click insert names the knots it made manual.
+ * double-click insert names the knots it made manual; a pen finished after a drag selects the end knot.
  */
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
 import {
   ARTIFACTS,
+  drag,
   expectNoProblems,
   knotClient,
   knotStateOf,
@@ -124,6 +125,25 @@ test('double-click insert says which knots stopped being auto to keep the shape'
   expect(status).toMatch(/^Inserted P2 on the curve; to keep the shape, .* \(were auto\)/);
   for (const name of frozen) expect(status).toMatch(new RegExp(`\\b${name} (G1|G0|C1)\\b`));
   expect(status.match(/\bP\d+ (G1|G0|C1)\b/g)!.length).toBe(frozen.length);
+  expectNoProblems(ep);
+  await ep.close();
+});
+
+test('a pen that finishes with a drag leaves the end knot selected, not its undrawn out handle', async () => {
+  const ep = await openEditor(h);
+  const { page } = ep;
+  await page.click('#new');
+  await expect.poll(() => page.getAttribute('#editor', 'data-tool')).toBe('pen');
+  const box = (await page.locator('#view').boundingBox())!;
+  const at = (fx: number, fy: number) => ({ x: box.x + fx * box.width, y: box.y + fy * box.height });
+  for (const c of [at(0.2, 0.7), at(0.45, 0.3)]) await page.mouse.click(c.x, c.y);
+  const d0 = at(0.7, 0.6);
+  await drag(page, d0, { x: d0.x + 80, y: d0.y - 30 });
+  expect(await page.getAttribute('#editor', 'data-selection')).toBe('out:2'); // while drawing: the pulled handle
+  await page.keyboard.press('Enter');
+  expect(await page.getAttribute('#editor', 'data-tool')).toBe('select');
+  expect(await page.getAttribute('#editor', 'data-selection')).toBe('knot:2');
+  expect(await page.inputValue('#knot-x')).not.toBe('');
   expectNoProblems(ep);
   await ep.close();
 });

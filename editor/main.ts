@@ -64,6 +64,13 @@ async function start(): Promise<void> {
       return pointer.dragging;
     },
     setTool(next: Tool) {
+      if (tool === 'pen' && next !== 'pen') {
+        // The pen's last pull selected the end knot's out handle, which an open end does not draw: select the knot.
+        const sel = store.content.selection;
+        const { knots, closed } = store.content.doc.spline;
+        if (sel?.kind === 'out' && sel.index === knots.length - 1 && !closed)
+          store.select({ kind: 'knot', index: sel.index });
+      }
       tool = next;
       ctx.penDrawing = false;
       transient.pen = null;
