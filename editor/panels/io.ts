@@ -14,6 +14,7 @@ import { currentCurve, documentSVG, importText, svgFile, typeScriptSnippet } fro
 import { exportLottie, type LottieExport } from '../model/lottie.ts';
 import { animationRange, easingTrack, shiftAnimation } from '../model/track.ts';
 import { $, download } from './dom.ts';
+import { peopleText } from './error-text.ts';
 import { LottiePreview } from './lottie-preview.ts';
 
 /** A file name from a document title. */
@@ -129,7 +130,8 @@ export class ImportExport {
   showError(message: string, title = 'Could not import.'): void {
     const el = this.#el;
     $('#error-title', HTMLElement).textContent = title;
-    el.text.textContent = message;
+    el.text.textContent = message; // the library's detail, under "Details"
+    $('#error-summary', HTMLElement).textContent = peopleText(message, title.startsWith('Could not import'));
     el.banner.hidden = false;
     document.getElementById('editor')!.dataset.error = message;
   }
