@@ -15,6 +15,7 @@ import { currentCurve } from './model/io.ts';
 import { restoreSession } from './model/restore.ts';
 import { type Change, Store } from './model/store.ts';
 import type { Session, Tool } from './model/types.ts';
+import { ApproxPanel } from './panels/approx-dialog.ts';
 import { Autosave } from './panels/autosave.ts';
 import { SweepDock } from './panels/dock3d.ts';
 import { $, setText } from './panels/dom.ts';
@@ -68,7 +69,7 @@ async function start(): Promise<void> {
       ctx.penDrawing = false;
       transient.pen = null;
       transient.pull = null;
-      canvas.style.cursor = next === 'pen' ? 'crosshair' : '';
+      canvas.style.cursor = next !== 'select' ? 'crosshair' : '';
       update('mode');
     },
     announce,
@@ -87,6 +88,7 @@ async function start(): Promise<void> {
   };
   const pathsPanel = new PathsPanel(ctx);
   new EditMenu(actions);
+  const approx = new ApproxPanel(ctx);
   dock.onToggle = () => store.setDock3d(dock.isOpen);
 
   // ---- Autosave.
@@ -133,6 +135,7 @@ async function start(): Promise<void> {
       if (change === 'load') renderer.refit();
       if (store.mode !== 'spline' && dock.isOpen) void dock.setOpen(false); // the sweep is of the spline
       toolbar.update();
+      approx.update();
       if (store.mode === 'spline') splinePanel.update();
       pathsPanel.update();
       dock.update();

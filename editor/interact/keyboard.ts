@@ -13,6 +13,7 @@ import { isEditable } from './focus.ts';
 /** The shortcuts, for the help dialog: [keys, what they do]. */
 export const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['V / P', 'Select tool / Pen tool'],
+  ['N', 'Pencil: draw freehand, fitted within the tolerance of its options'],
   ['Click (pen)', 'Add a knot; drag to pull out its tangents'],
   ['Alt + drag', 'Break a knot’s tangents (G0): move one handle alone'],
   ['Shift + drag', 'Constrain angles to 15° steps'],
@@ -156,6 +157,10 @@ export function installKeyboard(ctx: EditorContext, actions: Actions, hooks: Key
       case 'p':
         if (!spline) actions.setMode('spline');
         ctx.setTool('pen');
+        break;
+      case 'n':
+        if (!spline) actions.setMode('spline');
+        ctx.setTool('pencil');
         break;
       case 'm':
         actions.setMode(spline ? 'segment' : ctx.store.mode === 'segment' ? 'graph' : 'spline');

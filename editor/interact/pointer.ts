@@ -24,6 +24,7 @@ import { penKnot, penTarget } from './gestures/pen.ts';
 import { dragSegmentControl } from './gestures/segment.ts';
 import { transformSelection } from './gestures/transform.ts';
 import { COARSE_RADIUS, FINE_RADIUS, hitTest } from './hit.ts';
+import { pencilStroke } from './pencil.ts';
 import { probeSegment } from './probe.ts';
 import { hitKnotRef, isSelected, selectKnots, toggleKnot } from './selection.ts';
 
@@ -131,6 +132,7 @@ export class PointerController {
       return pan(ctx, p);
     }
     const model = session.content.doc.spline;
+    if (ctx.tool === 'pencil') return pencilStroke(ctx, w);
     if (ctx.tool === 'pen') {
       if (hit?.kind === 'knot') {
         if (hit.index === 0 && model.knots.length >= 3 && !model.closed) {
@@ -256,7 +258,7 @@ export class PointerController {
     const ctx = this.#ctx;
     const c =
       force ??
-      (ctx.spaceHeld ? 'grab' : hover ? 'move' : ctx.tool === 'pen' ? 'crosshair' : onCurve ? 'copy' : 'default');
+      (ctx.spaceHeld ? 'grab' : hover ? 'move' : ctx.tool !== 'select' ? 'crosshair' : onCurve ? 'copy' : 'default');
     ctx.canvas.style.cursor = c;
   }
 

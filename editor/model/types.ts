@@ -189,7 +189,7 @@ export interface Content {
 }
 
 export type Mode = 'spline' | 'segment' | 'graph';
-export type Tool = 'select' | 'pen';
+export type Tool = 'select' | 'pen' | 'pencil';
 
 /** A view: the world point at the canvas centre and the zoom, CSS pixels per world unit. */
 export interface ViewModel {

@@ -8,6 +8,7 @@ import { built, builtSegment, type Curve } from '../model/build.ts';
 import { newKnot } from '../model/commands.ts';
 import type { Store } from '../model/store.ts';
 import type { ViewModel } from '../model/types.ts';
+import { drawApproxPreview } from './approx-preview.ts';
 import { beziers } from './beziers.ts';
 import { haloText, handle, KNOT_RADIUS, TIP_RADIUS } from './glyphs.ts';
 import { handleTip } from './handles.ts';
@@ -208,6 +209,7 @@ export class Renderer {
     const t = this.#transient();
     const curve =
       session.mode === 'segment' ? builtSegment(session.content.doc.segment) : built(session.content.doc.spline).spline;
+    if (t.approx) drawApproxPreview(ctx, view, t.approx, pal);
     if (t.pen) {
       const to = worldXYToScreen(view, t.pen.to[0], t.pen.to[1]);
       if (t.pen.from) this.#penPreview(ctx, view, t.pen.from, t.pen.to);

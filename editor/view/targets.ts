@@ -3,6 +3,7 @@
  * @module
  */
 import type { Selection } from '../model/types.ts';
+import type { ApproxPreview } from './approx-preview.ts';
 
 export type Target =
   | NonNullable<Selection>
@@ -19,6 +20,8 @@ export interface Transient {
   pull: { at: [number, number]; tip: [number, number] } | null;
   /** A box selection's rubber band, world corners. */
   box?: { a: [number, number]; b: [number, number] } | null;
+  /** The approximation tools' preview: the pencil's raw stroke, or the result of a pending offset/outline/simplify. */
+  approx?: ApproxPreview | null;
 }
 
 export function emptyTransient(): Transient {
