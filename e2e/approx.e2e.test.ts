@@ -132,7 +132,7 @@ test('Offset path of a circle-like path is at the distance; Outline stroke of an
   const ring = (await paths(page))[0]!;
   const depth = await undoDepth(page);
   const d = 12;
-  expect(await runDialog(page, 'offset', d)).toMatch(/^Result: 1 subpaths, \d+ knots$/);
+  expect(await runDialog(page, 'offset', d)).toMatch(/^Result: 1 subpath, \d+ knots$/);
   await page.click('#approx-apply');
   await expect.poll(async () => (await paths(page)).length).toBe(2);
   expect(await undoDepth(page)).toBe(depth + 1);

@@ -148,7 +148,8 @@ export class ApproxPanel {
                 tolerance,
               });
         const made = edit?.content.doc.paths.at(-1);
-        text = made ? `Result: ${made.subpaths.length} subpaths, ${knotCount(made)} knots` : 'Nothing to make';
+        const n = made?.subpaths.length ?? 0;
+        text = made ? `Result: ${n} subpath${n === 1 ? '' : 's'}, ${knotCount(made)} knots` : 'Nothing to make';
       }
     } catch (error) {
       edit = null;
