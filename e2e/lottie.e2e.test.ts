@@ -185,13 +185,14 @@ describe('fromLottie: the library evaluates what lottie-web plays, on real files
           const layer = ours.layers[i]!;
           if (!got || tainted(i) || frame < layer.inPoint * json.fr || frame >= layer.outPoint * json.fr) continue;
           const want = lottieLayerTransform(ours, i, frame / json.fr);
-          // Sampled (spatial) positions: our reported worst error plus lottie-web's own polyline walk of the path
-          // (its buildBezierData), measured ≤ 0.05 px on these files; exact tracks: float32 and easing, 2e-3.
+          // Sampled (spatial) positions: our sampling tolerance (1e-3 px) plus lottie-web's own polyline walk of the
+          // path (its buildBezierData: 6.7e-3 px on the curve of the spatial test below), with margin; exact tracks:
+          // float32 and easing, 2e-3.
           const sampled = ours.tracks.some((t) => t.layer === i && !t.exact);
           const scale = Math.max(1, Math.hypot(want[0]!, want[1]!));
           for (let j = 0; j < 6; j++) {
             const diff = Math.abs(got[j]! - want[j]!);
-            const bound = j < 4 ? 1e-5 * scale : sampled ? 0.1 : 2e-3 * scale;
+            const bound = j < 4 ? 1e-5 * scale : sampled ? 0.02 : 2e-3 * scale;
             if (j >= 4) worst = Math.max(worst, diff);
             expect(diff, `${file} layer ${i} (${layer.name}) frame ${frame} entry ${j}`).toBeLessThanOrEqual(bound);
           }

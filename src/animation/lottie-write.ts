@@ -85,13 +85,11 @@ function keysOf(track: KeyframeTrack, dims: readonly number[], frameRate: number
   let how: 'exact' | 'split' | 'sampled' = 'exact';
   let worst = 0;
   const pieces: Piece[] = [];
-  const at = (t: number, side: 'out' | 'in') => {
-    const k = times.indexOf(t);
-    if (k >= 0) {
-      return { v: track.keyValue(k), m: side === 'out' ? track.outTangent(k) : track.inTangent(k) };
-    }
-    return { v: track.value(t), m: track.velocity(t) };
-  };
+  /** Key k's value and its outgoing or incoming tangent (a segment's ends are keys; splits evaluate the track). */
+  const at = (k: number, side: 'out' | 'in') => ({
+    v: track.keyValue(k),
+    m: side === 'out' ? track.outTangent(k) : track.inTangent(k),
+  });
   /** The worst difference between a Hermite piece and the (weighted) track, at the check points. */
   const measure = (p: Piece) => {
     const h = p.t1 - p.t0;
@@ -128,8 +126,8 @@ function keysOf(track: KeyframeTrack, dims: readonly number[], frameRate: number
     split({ ...p, t0: tm, v0: mid.v, m0: mid.m, w0: 1 / 3, w1: weighted ? 1 / 3 : p.w1 }, weighted, depth + 1);
   };
   for (let k = 0; k + 1 < n; k++) {
-    const a = at(times[k]!, 'out');
-    const b = at(times[k + 1]!, 'in');
+    const a = at(k, 'out');
+    const b = at(k + 1, 'in');
     const w0 = track.weights(k)[1];
     const w1 = track.weights(k + 1)[0];
     const hold = interp[k] === 'step';
